@@ -1,0 +1,55 @@
+/* ----------------------------------------------------------------------
+   Split-bottom project: plugin entry point.
+   Makes the "luding" normal sub model available to pair_style granular by
+   registering pair and fix styles under the built-in names.
+   GPL-2.0, as LAMMPS.
+------------------------------------------------------------------------- */
+
+#include "lammpsplugin.h"
+
+#include "fix_wall_gran_plugin.h"
+#include "pair_granular_plugin.h"
+#include "version.h"
+
+using namespace LAMMPS_NS;
+
+static Pair *pair_granular_creator(LAMMPS *lmp)
+{
+  return new PairGranularPlugin(lmp);
+}
+
+static Fix *fix_wall_gran_creator(LAMMPS *lmp, int narg, char **arg)
+{
+  return new FixWallGranPlugin(lmp, narg, arg);
+}
+
+static Fix *fix_wall_gran_region_creator(LAMMPS *lmp, int narg, char **arg)
+{
+  return new FixWallGranRegionPlugin(lmp, narg, arg);
+}
+
+extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
+{
+  auto register_plugin = (lammpsplugin_regfunc) regfunc;
+  lammpsplugin_t plugin;
+  plugin.version = LAMMPS_VERSION;
+  plugin.handle = handle;
+  plugin.author = "splitbottom project";
+
+  plugin.style = "pair";
+  plugin.name = "granular";
+  plugin.info = "pair granular with the luding normal sub model v0.1";
+  plugin.creator.v1 = (lammpsplugin_factory1 *) &pair_granular_creator;
+  (*register_plugin)(&plugin, lmp);
+
+  plugin.style = "fix";
+  plugin.name = "wall/gran";
+  plugin.info = "fix wall/gran, rejecting plugin normal models with advice v0.1";
+  plugin.creator.v2 = (lammpsplugin_factory2 *) &fix_wall_gran_creator;
+  (*register_plugin)(&plugin, lmp);
+
+  plugin.name = "wall/gran/region";
+  plugin.info = "fix wall/gran/region, rejecting plugin normal models with advice v0.1";
+  plugin.creator.v2 = (lammpsplugin_factory2 *) &fix_wall_gran_region_creator;
+  (*register_plugin)(&plugin, lmp);
+}

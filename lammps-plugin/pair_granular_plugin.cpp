@@ -1,0 +1,373 @@
+/* ----------------------------------------------------------------------
+   Split-bottom project: pair_style granular with the plugin's sub models.
+   GPL-2.0, as LAMMPS.
+------------------------------------------------------------------------- */
+
+#include "pair_granular_plugin.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "error.h"
+#include "gran_sub_mod.h"
+#include "gran_sub_mod_damping.h"
+#include "gran_sub_mod_normal_luding.h"
+#include "gran_sub_mod_tangential.h"
+#include "granular_model_plugin.h"
+#include "math_const.h"
+#include "update.h"
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <memory>
+#include <string>
+#include <vector>
+
+using namespace LAMMPS_NS;
+using namespace Granular_NS;
+
+// Restart sections written by this class start with this (negative) marker, where the built-in
+// style writes its (non-negative) number of models. Either layout is read back.
+static constexpr int RESTART_MARKER = -20250204;
+static constexpr int RESTART_VERSION = 1;
+
+// warn when dt exceeds t_c / DT_WARN_FRACTION for the stiffest branch and lightest pair
+static constexpr double DT_WARN_FRACTION = 10.0;
+
+namespace {
+
+// the built-in model that stands in for a plugin normal model inside PairGranular
+const char STANDIN_NORMAL[] = "hooke";
+constexpr int STANDIN_NCOEFFS = 2;    // k, eta_n0: the first two coefficients of every plugin model
+
+void copy_sub_model(GranularModel *dest, const GranSubMod *src, SubModelType type)
+{
+  dest->construct_sub_model(src->name, type);
+  GranSubMod *sub = dest->sub_models[type];
+  for (int k = 0; k < sub->num_coeffs; k++) sub->coeffs[k] = src->coeffs[k];
+  sub->coeffs_to_local();
+}
+
+template <typename T> void append(std::string &buf, const T *p, std::size_t n = 1)
+{
+  buf.append(reinterpret_cast<const char *>(p), sizeof(T) * n);
+}
+
+}    // namespace
+
+/* ---------------------------------------------------------------------- */
+
+PairGranularPlugin::PairGranularPlugin(LAMMPS *lmp) : PairGranular(lmp)
+{
+  // PairGranular leaves cutoff_global unset until settings(); after read_restart it is never set
+  // and a value of 0 disables all contacts. -1 selects the automatic cutoff.
+  PairGranular::settings(0, nullptr);
+  cutoff_global_setting = -1.0;
+  reported_dt = -1.0;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairGranularPlugin::settings(int narg, char **arg)
+{
+  PairGranular::settings(narg, arg);
+  cutoff_global_setting = (narg == 1) ? utils::numeric(FLERR, arg[0], false, lmp) : -1.0;
+}
+
+/* ----------------------------------------------------------------------
+   pair_coeff with a plugin normal model: parse it here, let the base class
+   parse everything else with a built-in stand-in, then swap the real model in
+------------------------------------------------------------------------- */
+
+void PairGranularPlugin::coeff(int narg, char **arg)
+{
+  if (narg < 3 || !GranularModelPlugin::provides(arg[2], NORMAL)) {
+    PairGranular::coeff(narg, arg);
+    return;
+  }
+
+  auto model = std::make_unique<GranularModelPlugin>(lmp);
+  const int iarg = model->add_sub_model(arg, 2, narg, NORMAL);    // validates the coefficients
+
+  std::vector<char *> args = {arg[0], arg[1], const_cast<char *>(STANDIN_NORMAL)};
+  for (int k = 0; k < STANDIN_NCOEFFS; k++) args.push_back(arg[3 + k]);
+  for (int k = iarg; k < narg; k++) args.push_back(arg[k]);
+  PairGranular::coeff((int) args.size(), args.data());
+
+  // the stand-in is the model now assigned to the first type pair of this command
+  int ilo, ihi, jlo, jhi;
+  utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
+  utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
+  int index = -1;
+  for (int i = ilo; i <= ihi && index < 0; i++)
+    if (MAX(jlo, i) <= jhi) index = types_indices[i][MAX(jlo, i)];
+  if (index < 0) error->all(FLERR, "Incorrect args for pair coefficients");
+
+  GranularModel *standin = models_list[index];
+  for (int t = 0; t < NSUBMODELS; t++)
+    if (t != NORMAL) copy_sub_model(model.get(), standin->sub_models[t], (SubModelType) t);
+  model->limit_damping = standin->limit_damping;
+  model->init();
+
+  delete standin;
+  models_list[index] = model.release();
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairGranularPlugin::init_style()
+{
+  PairGranular::init_style();
+  report_stability();
+}
+
+/* ----------------------------------------------------------------------
+   mixing: the plugin model mixes itself, the base class mixes stand-ins
+   to set its private per-pair cutoff bookkeeping
+------------------------------------------------------------------------- */
+
+double PairGranularPlugin::init_one(int i, int j)
+{
+  if (setflag[i][j] != 0) return PairGranular::init_one(i, j);
+
+  const int ii = types_indices[i][i], jj = types_indices[j][j];
+  GranularModel *model_i = models_list[ii];
+  GranularModel *model_j = models_list[jj];
+  if (!GranularModelPlugin::uses_plugin_models(model_i) &&
+      !GranularModelPlugin::uses_plugin_models(model_j))
+    return PairGranular::init_one(i, j);
+
+  auto mixed = std::make_unique<GranularModelPlugin>(lmp);
+  const int error_code = mixed->mix_coeffs(model_i, model_j);
+  if (error_code != -1)
+    error->all(FLERR,
+               "Granular pair style functional forms are different, cannot mix coefficients for "
+               "types {} and {} with sub models {} and {}. This combination must be set "
+               "explicitly via a pair_coeff command",
+               i, j, model_i->sub_models[error_code]->name, model_j->sub_models[error_code]->name);
+  mixed->init();
+
+  std::unique_ptr<GranularModel> standin_i(make_standin(model_i));
+  std::unique_ptr<GranularModel> standin_j(ii == jj ? nullptr : make_standin(model_j));
+  models_list[ii] = standin_i.get();
+  if (standin_j) models_list[jj] = standin_j.get();
+  const double cutoff = PairGranular::init_one(i, j);
+  models_list[ii] = model_i;
+  models_list[jj] = model_j;
+
+  const int ij = types_indices[i][j];
+  delete models_list[ij];
+  for (int k = 0; k < NSUBMODELS; k++)
+    mixed->sub_models[k]->history_index = model_i->sub_models[k]->history_index;
+  mixed->dt = update->dt;
+  models_list[ij] = mixed.release();
+  return cutoff;
+}
+
+/* ---------------------------------------------------------------------- */
+
+GranularModel *PairGranularPlugin::make_standin(GranularModel *model)
+{
+  auto standin = new GranularModel(lmp);
+  for (int t = 0; t < NSUBMODELS; t++) {
+    const GranSubMod *sub = model->sub_models[t];
+    if (GranularModelPlugin::provides(sub->name, (SubModelType) t)) {
+      standin->construct_sub_model(STANDIN_NORMAL, (SubModelType) t);
+      for (int k = 0; k < STANDIN_NCOEFFS; k++) standin->sub_models[t]->coeffs[k] = sub->coeffs[k];
+      standin->sub_models[t]->coeffs_to_local();
+    } else {
+      copy_sub_model(standin, sub, (SubModelType) t);
+    }
+    standin->sub_models[t]->history_index = sub->history_index;
+  }
+  standin->limit_damping = model->limit_damping;
+  return standin;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairGranularPlugin::write_restart(FILE *fp)
+{
+  bool plugin_models = false;
+  for (int n = 0; n < nmodels; n++)
+    if (GranularModelPlugin::uses_plugin_models(models_list[n])) plugin_models = true;
+
+  // the built-in layout is kept for decks that need nothing else, so stock LAMMPS reads them
+  if (plugin_models || cutoff_global_setting > 0.0) {
+    fwrite(&RESTART_MARKER, sizeof(int), 1, fp);
+    fwrite(&RESTART_VERSION, sizeof(int), 1, fp);
+    fwrite(&cutoff_global_setting, sizeof(double), 1, fp);
+  }
+  PairGranular::write_restart(fp);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairGranularPlugin::read_restart(FILE *fp)
+{
+  const int me = comm->me;
+  int marker = 0, version = 0;
+  double cutoff = -1.0;
+  if (me == 0) {
+    utils::sfread(FLERR, &marker, sizeof(int), 1, fp, nullptr, error);
+    if (marker == RESTART_MARKER) {
+      utils::sfread(FLERR, &version, sizeof(int), 1, fp, nullptr, error);
+      utils::sfread(FLERR, &cutoff, sizeof(double), 1, fp, nullptr, error);
+    } else if (fseek(fp, -(long) sizeof(int), SEEK_CUR) != 0) {
+      error->one(FLERR, "Cannot rewind restart file in pair granular");
+    }
+  }
+  MPI_Bcast(&marker, 1, MPI_INT, 0, world);
+  MPI_Bcast(&version, 1, MPI_INT, 0, world);
+  MPI_Bcast(&cutoff, 1, MPI_DOUBLE, 0, world);
+
+  if (marker != RESTART_MARKER) {    // built-in layout: no plugin models in it
+    PairGranular::read_restart(fp);
+    return;
+  }
+  if (version != RESTART_VERSION)
+    error->all(FLERR, "Pair granular restart section version {} is not supported (expected {})",
+               version, RESTART_VERSION);
+
+  // Rank 0 splits the section into the models as written (read back by GranularModelPlugin) and a
+  // copy in which plugin models are replaced by stand-ins (read back by PairGranular).
+  std::string models, standin;
+  if (me == 0) {
+    auto read = [&](void *ptr, std::size_t size, std::size_t count) {
+      utils::sfread(FLERR, ptr, size, count, fp, nullptr, error);
+    };
+    int nm = 0;
+    read(&nm, sizeof(int), 1);
+    append(standin, &nm);
+    for (int m = 0; m < nm; m++) {
+      for (int t = 0; t < NSUBMODELS; t++) {
+        int nchar = 0, ncoeff = 0;
+        read(&nchar, sizeof(int), 1);
+        std::string name(nchar, ' ');
+        read(&name[0], sizeof(char), nchar);
+        read(&ncoeff, sizeof(int), 1);
+        std::vector<double> coeffs(ncoeff);
+        read(coeffs.data(), sizeof(double), ncoeff);
+
+        append(models, &nchar);
+        append(models, name.data(), nchar);
+        append(models, &ncoeff);
+        append(models, coeffs.data(), ncoeff);
+
+        if (GranularModelPlugin::provides(name, (SubModelType) t)) {
+          const int n = (int) strlen(STANDIN_NORMAL);
+          const int nc = STANDIN_NCOEFFS;
+          append(standin, &n);
+          append(standin, STANDIN_NORMAL, n);
+          append(standin, &nc);
+          append(standin, coeffs.data(), nc);
+        } else {
+          append(standin, &nchar);
+          append(standin, name.data(), nchar);
+          append(standin, &ncoeff);
+          append(standin, coeffs.data(), ncoeff);
+        }
+      }
+      int limit_damping = 0;
+      read(&limit_damping, sizeof(int), 1);
+      append(models, &limit_damping);
+      append(standin, &limit_damping);
+    }
+    for (int i = 1; i <= atom->ntypes; i++) {
+      for (int j = i; j <= atom->ntypes; j++) {
+        int set = 0;
+        read(&set, sizeof(int), 1);
+        append(standin, &set);
+        if (set) {
+          double cut = 0.0;
+          int index = 0;
+          read(&cut, sizeof(double), 1);
+          read(&index, sizeof(int), 1);
+          append(standin, &cut);
+          append(standin, &index);
+        }
+      }
+    }
+  }
+
+  FILE *fp_standin = nullptr, *fp_models = nullptr;
+  if (me == 0) {
+    fp_standin = fmemopen(&standin[0], standin.size(), "rb");
+    fp_models = fmemopen(&models[0], models.size() + (models.empty() ? 1 : 0), "rb");
+    if (!fp_standin || !fp_models) error->one(FLERR, "Cannot buffer pair granular restart data");
+  }
+
+  PairGranular::read_restart(fp_standin);
+  for (int n = 0; n < nmodels; n++) {
+    delete models_list[n];
+    models_list[n] = new GranularModelPlugin(lmp);
+    models_list[n]->read_restart(fp_models);
+    models_list[n]->init();
+  }
+  if (me == 0) {
+    fclose(fp_standin);
+    fclose(fp_models);
+  }
+
+  if (cutoff > 0.0) {
+    std::string value = std::to_string(cutoff);
+    char *args[] = {&value[0]};
+    settings(1, args);
+  } else {
+    settings(0, nullptr);
+  }
+}
+
+/* ----------------------------------------------------------------------
+   collision time of the stiffest branch for the lightest pair:
+   t_c = pi / sqrt(k_max / m_eff - (eta / (2 m_eff))^2)
+------------------------------------------------------------------------- */
+
+void PairGranularPlugin::report_stability()
+{
+  double mlocal = INFINITY, mmin = INFINITY;
+  for (int i = 0; i < atom->nlocal; i++) mlocal = MIN(mlocal, atom->rmass[i]);
+  MPI_Allreduce(&mlocal, &mmin, 1, MPI_DOUBLE, MPI_MIN, world);
+  if (!std::isfinite(mmin) || mmin <= 0.0) return;
+  const double meff = 0.5 * mmin;
+
+  double tc_min = INFINITY, kmax_min = 0.0;
+  for (int n = 0; n < nmodels; n++) {
+    auto normal = dynamic_cast<GranSubModNormalLuding *>(models_list[n]->normal_model);
+    if (!normal) continue;
+    const LudingLaw &law = normal->get_law();
+    double kmax = MAX(law.kp, law.kc);
+    // a linear tangential spring acts on m_eff * 2/7 (rolling solid spheres): k equivalent 7/2 kt
+    const GranSubModTangential *tangential = models_list[n]->tangential_model;
+    if (tangential && utils::strmatch(tangential->name, "^linear_history"))
+      kmax = MAX(kmax, 3.5 * tangential->get_k());
+
+    double eta = 0.0;    // other damping models: ignored, which shortens t_c (conservative)
+    const std::string &damping = models_list[n]->damping_model->name;
+    if (damping == "velocity") eta = normal->get_damp();
+    if (damping == "mass_velocity") eta = normal->get_damp() * meff;
+
+    double omega2 = kmax / meff - 0.25 * eta * eta / (meff * meff);
+    if (omega2 <= 0.0) omega2 = kmax / meff;    // overdamped: bound by the undamped value
+    const double tc = MathConst::MY_PI / sqrt(omega2);
+    if (tc < tc_min) {
+      tc_min = tc;
+      kmax_min = kmax;
+    }
+  }
+  if (!std::isfinite(tc_min)) return;
+
+  const double dt = update->dt;
+  if (dt == reported_dt) return;
+  reported_dt = dt;
+  if (comm->me == 0)
+    utils::logmesg(lmp,
+                   "Luding contact: stiffest branch k = {:.6g}, lightest pair m_eff = {:.6g}, "
+                   "collision time t_c = {:.6g}, dt/t_c = {:.4g} (dt = t_c/{:.3g})\n",
+                   kmax_min, meff, tc_min, dt / tc_min, tc_min / dt);
+  if (dt > tc_min / DT_WARN_FRACTION)
+    error->warning(FLERR,
+                   "Luding contact: time step {} is {:.3g} collision times (t_c = {:.6g}): "
+                   "above t_c/{:.0f} contacts are badly resolved; use about t_c/50",
+                   dt, dt / tc_min, tc_min, DT_WARN_FRACTION);
+}

@@ -1,0 +1,50 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   Split-bottom project: pair_style granular with the plugin's sub models.
+   GPL-2.0, as LAMMPS.
+------------------------------------------------------------------------- */
+
+#ifndef LMP_PAIR_GRANULAR_PLUGIN_H
+#define LMP_PAIR_GRANULAR_PLUGIN_H
+
+#include "pair_granular.h"
+
+#include <string>
+
+namespace LAMMPS_NS {
+
+/* ----------------------------------------------------------------------
+   Registered by the plugin under the name "granular", replacing the
+   built-in style. Decks without plugin sub models run exactly as with the
+   built-in style: every override falls through to PairGranular for them.
+
+   PairGranular hard-codes "new GranularModel" in coeff(), init_one() and
+   read_restart(), and keeps cutoff_type, cutoff_global and heat_flag
+   private. So the base class parses and mixes a built-in stand-in
+   (hooke k1 eta_n0) in place of each plugin model, which keeps its own
+   bookkeeping correct, and the real model is then swapped into the public
+   models_list. LAMMPS internals relied on (4Feb2025): the layout of
+   PairGranular and GranularModel, the protected sub model table of
+   GranularModel, and the restart layout of PairGranular::write_restart().
+------------------------------------------------------------------------- */
+
+class PairGranularPlugin : public PairGranular {
+ public:
+  PairGranularPlugin(class LAMMPS *);
+  void settings(int, char **) override;
+  void coeff(int, char **) override;
+  void init_style() override;
+  double init_one(int, int) override;
+  void write_restart(FILE *) override;
+  void read_restart(FILE *) override;
+
+ protected:
+  double cutoff_global_setting;    // copy of the private cutoff_global, for restarts
+  double reported_dt;              // time step of the last stability report
+
+  Granular_NS::GranularModel *make_standin(Granular_NS::GranularModel *);
+  void report_stability();
+};
+
+}    // namespace LAMMPS_NS
+
+#endif

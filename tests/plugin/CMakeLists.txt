@@ -1,0 +1,28 @@
+# Tests of the luding plugin against the pinned LAMMPS build.
+#
+# GoogleTest programs drive LAMMPS through its C library interface (liblammps of the pinned
+# build) or run the pinned lmp executable on small decks, and load the plugin at run time.
+
+add_library(splitbottom_lammps_library INTERFACE)
+target_include_directories(splitbottom_lammps_library INTERFACE ${LAMMPS_ROOT}/include/lammps)
+target_link_libraries(splitbottom_lammps_library INTERFACE ${LAMMPS_ROOT}/lib/liblammps.so
+  MPI::MPI_CXX)
+
+find_program(MPIEXEC_PROGRAM NAMES mpirun mpiexec REQUIRED)
+
+function(splitbottom_plugin_test name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE splitbottom_lammps_library GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    SPLITBOTTOM_PLUGIN_PATH="$<TARGET_FILE:ludingplugin>"
+    SPLITBOTTOM_PLUGIN_DIR="$<TARGET_FILE_DIR:ludingplugin>"
+    SPLITBOTTOM_LMP="${LAMMPS_EXECUTABLE}"
+    SPLITBOTTOM_MPIEXEC="${MPIEXEC_PROGRAM}"
+    SPLITBOTTOM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_dependencies(${name} ludingplugin)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS plugin)
+endfunction()
+
+splitbottom_plugin_test(test_luding_law)
+
+splitbottom_plugin_test(test_plugin_loading)

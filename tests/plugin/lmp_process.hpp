@@ -1,0 +1,82 @@
+// Runs the pinned lmp executable on a deck in a scratch folder, for tests.
+#pragma once
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace splitbottom::test {
+
+struct LmpRun {
+  int exit_code = -1;
+  std::string output; // screen output, stdout and stderr
+  std::filesystem::path dir;
+
+  bool contains(const std::string &text) const { return output.find(text) != std::string::npos; }
+};
+
+// Scratch folders are kept under the test's working directory (the build tree), one per run.
+inline std::filesystem::path scratch_dir(const std::string &name)
+{
+  auto dir = std::filesystem::current_path() / "scratch" / name;
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+// `env` is a list of NAME=value prefixed to the command; nproc > 1 runs under mpirun.
+inline LmpRun run_lmp(const std::string &name, const std::string &deck, int nproc = 1,
+                      const std::string &env = "", const std::string &lmp_args = "")
+{
+  LmpRun run;
+  run.dir = scratch_dir(name);
+  std::ofstream(run.dir / "in.deck") << deck;
+  std::string launcher;
+  if (nproc > 1)
+    launcher = std::string(SPLITBOTTOM_MPIEXEC) + " --oversubscribe --allow-run-as-root -np " +
+               std::to_string(nproc) + " ";
+  const std::string cmd = "cd '" + run.dir.string() + "' && env " + env + " " + launcher +
+                          SPLITBOTTOM_LMP + " -nocite -log log.lammps " + lmp_args +
+                          " -in in.deck > screen.txt 2>&1";
+  const int status = std::system(cmd.c_str());
+  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream in(run.dir / "screen.txt");
+  std::ostringstream text;
+  text << in.rdbuf();
+  run.output = text.str();
+  return run;
+}
+
+// Rows of a LAMMPS text dump (custom or local) at its last time step, as numbers.
+inline std::vector<std::vector<double>> last_dump_frame(const std::filesystem::path &file)
+{
+  std::ifstream in(file);
+  if (!in) throw std::runtime_error("cannot open dump " + file.string());
+  std::vector<std::vector<double>> rows;
+  std::string line;
+  bool in_rows = false;
+  while (std::getline(in, line)) {
+    if (line.rfind("ITEM: TIMESTEP", 0) == 0) {
+      rows.clear();
+      in_rows = false;
+    } else if (line.rfind("ITEM: ATOMS", 0) == 0 || line.rfind("ITEM: ENTRIES", 0) == 0) {
+      in_rows = true;
+    } else if (line.rfind("ITEM:", 0) == 0) {
+      in_rows = false;
+    } else if (in_rows) {
+      std::istringstream s(line);
+      std::vector<double> row;
+      double x;
+      while (s >> x) row.push_back(x);
+      rows.push_back(row);
+    }
+  }
+  return rows;
+}
+
+} // namespace splitbottom::test

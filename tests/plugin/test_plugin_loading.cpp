@@ -1,0 +1,53 @@
+// A stock lmp of the pinned build finds the luding model only through the plugin.
+#include "lmp_process.hpp"
+
+#include <gtest/gtest.h>
+
+using namespace splitbottom::test;
+
+namespace {
+
+const std::string deck_body = R"deck(
+units si
+atom_style sphere
+boundary f f f
+comm_modify vel yes
+region box block -0.01 0.01 -0.01 0.01 -0.01 0.01
+create_box 1 box
+create_atoms 1 single 0 0 0
+create_atoms 1 single 0.0021 0 0
+set type 1 diameter 0.0022 density 2000
+pair_style granular
+pair_coeff * * luding 100 0.002 110 50 0.05 damping velocity tangential linear_history 28.57 0.25 0.01
+compute pl all pair/local p13 p14 p15
+compute s all reduce sum c_pl[2] inputs local
+thermo_style custom step c_s
+run 0
+print "DMAX_SUM $(c_s:%.10e)"
+)deck";
+
+} // namespace
+
+TEST(PluginLoading, StockLmpDoesNotKnowLuding)
+{
+  auto run = run_lmp("stock", deck_body);
+  EXPECT_NE(run.exit_code, 0);
+  EXPECT_TRUE(run.contains("luding")) << run.output;
+}
+
+TEST(PluginLoading, ExplicitPluginLoad)
+{
+  auto run = run_lmp("explicit", "plugin load " SPLITBOTTOM_PLUGIN_PATH "\n" + deck_body);
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_TRUE(run.contains("Loading plugin: pair granular with the luding")) << run.output;
+  // the contact of the two spheres (overlap 0.1 mm) is on virgin loading: dm = overlap
+  EXPECT_TRUE(run.contains("DMAX_SUM 1.0000000000e-04")) << run.output;
+  EXPECT_TRUE(run.contains("Luding contact: stiffest branch")) << run.output;
+}
+
+TEST(PluginLoading, AutomaticThroughLammpsPluginPath)
+{
+  auto run = run_lmp("auto", deck_body, 1, "LAMMPS_PLUGIN_PATH=" SPLITBOTTOM_PLUGIN_DIR);
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_TRUE(run.contains("DMAX_SUM 1.0000000000e-04")) << run.output;
+}
