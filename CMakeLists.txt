@@ -31,3 +31,8 @@ if(SPLITBOTTOM_BUILD_TESTS)
   include(GoogleTest)
   add_subdirectory(tests)
 endif()
+
+find_program(CLANG_FORMAT_PROGRAM clang-format)
+if(CLANG_FORMAT_PROGRAM)
+  add_test(NAME format COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/check-format.sh)
+endif()

@@ -45,3 +45,28 @@ target_include_directories(splitbottom_lammps_headers SYSTEM
 target_compile_definitions(splitbottom_lammps_headers INTERFACE LAMMPS_SMALLBIG
   OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)
 target_link_libraries(splitbottom_lammps_headers INTERFACE MPI::MPI_CXX)
+
+# Optional: a second LAMMPS build with the plugin's sub model dropped into src/GRANULAR, which
+# proves that the same files compile into LAMMPS itself (the path upstream). Cached by content.
+option(SPLITBOTTOM_UPSTREAM_CHECK "Build LAMMPS with the luding sub model built in, and test it" OFF)
+if(SPLITBOTTOM_UPSTREAM_CHECK)
+  set(_files ${CMAKE_CURRENT_LIST_DIR}/../lammps-plugin/gran_sub_mod_normal_luding.h
+             ${CMAKE_CURRENT_LIST_DIR}/../lammps-plugin/gran_sub_mod_normal_luding.cpp)
+  string(REPLACE ";" " " _files "${_files}")
+  set(_env LAMMPS_EXTRA_SRC=${_files})
+  if(LAMMPS_SOURCE)
+    list(APPEND _env LAMMPS_SOURCE=${LAMMPS_SOURCE})
+  endif()
+  message(STATUS "Locating LAMMPS with luding built in (builds it once per version of the files)")
+  execute_process(COMMAND ${CMAKE_COMMAND} -E env ${_env} ${CMAKE_CURRENT_LIST_DIR}/../tools/build-lammps.sh
+                  OUTPUT_VARIABLE _out RESULT_VARIABLE _rc OUTPUT_STRIP_TRAILING_WHITESPACE)
+  if(NOT _rc EQUAL 0)
+    message(FATAL_ERROR "tools/build-lammps.sh (upstream check) failed (${_rc})")
+  endif()
+  string(REGEX REPLACE ".*\n" "" LAMMPS_UPSTREAM_ROOT "${_out}")
+  message(STATUS "LAMMPS with luding built in: ${LAMMPS_UPSTREAM_ROOT}")
+  # re-run the check when the dropped-in files change
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+    ${CMAKE_CURRENT_LIST_DIR}/../lammps-plugin/gran_sub_mod_normal_luding.h
+    ${CMAKE_CURRENT_LIST_DIR}/../lammps-plugin/gran_sub_mod_normal_luding.cpp)
+endif()

@@ -40,10 +40,13 @@ namespace Granular_NS {
     enum Branch { NONE = 0, LOADING = 1, UNLOADING = 2, LIMIT = 3, ADHESIVE = 4 };
 
     struct State {
-      double force;     // elastic-plastic-adhesive normal force (> 0 repulsive)
-      double dmax;      // updated maximum overlap (the history)
-      int branch;       // which part of the law applies
+      double force;    // elastic-plastic-adhesive normal force (> 0 repulsive)
+      double dmax;     // updated maximum overlap (the history)
+      int branch;      // which part of the law applies
     };
+
+    // relative band (of k2 delta) within which a force on the k2 line counts as on the adhesive one
+    static constexpr double ADHESIVE_TOLERANCE = 1.0e-10;
 
     double k1, kp, kc, phi_f;
 
@@ -79,7 +82,8 @@ namespace Granular_NS {
       const double dm = std::fmin(dmax, dstar);
       const double k2m = k1 + (kp - k1) * dm / dstar;
       const double fhys = k2m * (delta - (1.0 - k1 / k2m) * dm);
-      if (fhys >= -kc * delta) return {fhys, dmax, UNLOADING};
+      // a contact left on the adhesive line by the previous step stays adhesive despite round-off
+      if (fhys + kc * delta > ADHESIVE_TOLERANCE * k2m * delta) return {fhys, dmax, UNLOADING};
 
       // adhesive branch: f = -kc delta, and dm lowered so that the k2(dm) line passes through
       // (delta, -kc delta). With c = (kp - k1)/delta* the condition

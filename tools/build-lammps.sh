@@ -7,7 +7,8 @@
 # Environment:
 #   SPLITBOTTOM_CACHE   cache root (default: ${XDG_CACHE_HOME:-$HOME/.cache}/splitbottom)
 #   LAMMPS_SOURCE       an existing LAMMPS 4Feb2025 source tree or orig tarball to use instead of downloading
-#   LAMMPS_EXTRA_SRC    a folder whose files are dropped into src/GRANULAR before building (upstream check)
+#   LAMMPS_EXTRA_SRC    space-separated files dropped into src/GRANULAR before building: the check that
+#                       the plugin's sub model compiles into LAMMPS itself (cached apart, by content)
 #   JOBS                parallel build jobs (default: nproc)
 set -euo pipefail
 
@@ -35,11 +36,14 @@ jobs=${JOBS:-$(nproc)}
 extra=${LAMMPS_EXTRA_SRC:-}
 
 key_input="$LAMMPS_VERSION rpath ${CMAKE_OPTS[*]} $(uname -m) $(c++ -dumpfullversion 2>/dev/null || true)"
+tag=""
 if [[ -n $extra ]]; then
-  key_input+=" extra:$(cat "$extra"/* | sha256sum | cut -c1-16)"
+  # shellcheck disable=SC2086
+  key_input+=" extra:$(cat $extra | sha256sum | cut -c1-16)"
+  tag="upstream-"
 fi
 key=$(printf '%s' "$key_input" | sha256sum | cut -c1-12)
-prefix="$cache/lammps-$LAMMPS_VERSION-$key"
+prefix="$cache/lammps-$LAMMPS_VERSION-$tag$key"
 
 if [[ -x $prefix/bin/lmp && -f $prefix/.complete ]]; then
   echo "LAMMPS $LAMMPS_VERSION cached at $prefix" >&2
@@ -102,11 +106,14 @@ grep -q '4 Feb 2025' "$src/src/version.h" ||
 if [[ -n $extra ]]; then
   # Upstream-contribution check: our files become part of LAMMPS's GRANULAR package.
   [[ $src == "$work"* ]] || { cp -a "$src" "$work/src-copy"; src="$work/src-copy"; }
-  cp "$extra"/*.cpp "$extra"/*.h "$src/src/GRANULAR/"
+  # shellcheck disable=SC2086
+  cp $extra "$src/src/GRANULAR/"
 fi
 
 echo "building LAMMPS $LAMMPS_VERSION into $prefix ($jobs jobs)" >&2
 rm -rf "$prefix"
+# an upstream build made from older versions of the dropped-in files is of no further use
+[[ -z $tag ]] || rm -rf "$cache/lammps-$LAMMPS_VERSION-$tag"*
 # rpath: the installed lmp finds its liblammps.so without LD_LIBRARY_PATH
 cmake -S "$src/cmake" -B "$work/build" -G Ninja "${CMAKE_OPTS[@]}" -DCMAKE_INSTALL_PREFIX="$prefix" \
   -DCMAKE_INSTALL_RPATH="$prefix/lib" >&2

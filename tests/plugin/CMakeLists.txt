@@ -26,3 +26,4 @@ endfunction()
 splitbottom_plugin_test(test_luding_law)
 
 splitbottom_plugin_test(test_plugin_loading)
+splitbottom_plugin_test(test_coefficients)

@@ -16,7 +16,7 @@ struct LammpsError : std::runtime_error {
 };
 
 class LammpsSession {
-public:
+ public:
   LammpsSession()
   {
     const char *args[] = {"lmp", "-log", "none", "-screen", "none", "-nocite"};
@@ -53,16 +53,19 @@ public:
   // rows of a local compute (e.g. compute pair/local)
   std::vector<std::vector<double>> local_rows(const char *id, int ncols)
   {
-    auto *rows = static_cast<int *>(lammps_extract_compute(handle_, id, LMP_STYLE_LOCAL, LMP_SIZE_ROWS));
+    auto *rows =
+        static_cast<int *>(lammps_extract_compute(handle_, id, LMP_STYLE_LOCAL, LMP_SIZE_ROWS));
     check(std::string("extract compute ") + id);
     const int n = rows ? *rows : 0;
     std::vector<std::vector<double>> out;
     if (n == 0) return out;
     if (ncols == 1) {
-      auto *v = static_cast<double *>(lammps_extract_compute(handle_, id, LMP_STYLE_LOCAL, LMP_TYPE_VECTOR));
+      auto *v = static_cast<double *>(
+          lammps_extract_compute(handle_, id, LMP_STYLE_LOCAL, LMP_TYPE_VECTOR));
       for (int i = 0; i < n; i++) out.push_back({v[i]});
     } else {
-      auto **a = static_cast<double **>(lammps_extract_compute(handle_, id, LMP_STYLE_LOCAL, LMP_TYPE_ARRAY));
+      auto **a = static_cast<double **>(
+          lammps_extract_compute(handle_, id, LMP_STYLE_LOCAL, LMP_TYPE_ARRAY));
       for (int i = 0; i < n; i++) out.emplace_back(a[i], a[i] + ncols);
     }
     return out;
@@ -71,7 +74,7 @@ public:
   double natoms() { return lammps_get_natoms(handle_); }
   void *handle() { return handle_; }
 
-private:
+ private:
   void check(const std::string &what)
   {
     if (lammps_has_error(handle_)) {

@@ -59,38 +59,41 @@ struct ContactSample {
 };
 
 class TwoSpheres {
-public:
-  explicit TwoSpheres(const LudingParams &p, const std::string &extra = "") : p_(p)
+ public:
+  // the rest of a pair_coeff line: damping and tangential model
+  static constexpr const char *TAIL = "damping velocity tangential linear_history 28.57 0.25 0.01";
+
+  // `pair_coeffs` replaces the default "pair_coeff * * <p> ..." line when given
+  explicit TwoSpheres(const LudingParams &p, const std::string &pair_coeffs = "") : p_(p)
   {
     lmp_.command("plugin load " SPLITBOTTOM_PLUGIN_PATH);
-    lmp_.commands("units si\n"
-                  "atom_style sphere\n"
-                  "atom_modify map array\n"
-                  "boundary f f f\n"
-                  "comm_modify vel yes\n"
-                  "region box block -0.01 0.01 -0.01 0.01 -0.01 0.01\n"
-                  "create_box 2 box\n"
-                  "create_atoms 1 single 0 0 0\n"
-                  "create_atoms 2 single " +
-                  num(p.a1 + p.a2 + 1e-4) +
-                  " 0 0\n"
-                  "set atom 1 diameter " +
-                  num(2 * p.a1) +
-                  " density 2000\n"
-                  "set atom 2 diameter " +
-                  num(2 * p.a2) +
-                  " density 2000\n"
-                  "velocity all set 0 0 0\n"
-                  "pair_style granular\n"
-                  "pair_coeff * * " +
-                  p.coeffs() +
-                  " damping velocity tangential linear_history 28.57 0.25 0.01\n" + extra +
-                  "neighbor 0.002 bin\n"
-                  "neigh_modify every 1 delay 0 check yes\n"
-                  "compute pl all pair/local p13 p14 p15\n"
-                  "timestep 1e-6\n"
-                  "thermo 0\n"
-                  "run 0\n");
+    lmp_.commands(
+        "units si\n"
+        "atom_style sphere\n"
+        "atom_modify map array\n"
+        "boundary f f f\n"
+        "comm_modify vel yes\n"
+        "region box block -0.01 0.01 -0.01 0.01 -0.01 0.01\n"
+        "create_box 2 box\n"
+        "create_atoms 1 single 0 0 0\n"
+        "create_atoms 2 single " +
+        num(p.a1 + p.a2 + 1e-4) +
+        " 0 0\n"
+        "set atom 1 diameter " +
+        num(2 * p.a1) +
+        " density 2000\n"
+        "set atom 2 diameter " +
+        num(2 * p.a2) +
+        " density 2000\n"
+        "velocity all set 0 0 0\n"
+        "pair_style granular\n" +
+        (pair_coeffs.empty() ? "pair_coeff * * " + p.coeffs() + " " + TAIL + "\n" : pair_coeffs) +
+        "neighbor 0.002 bin\n"
+        "neigh_modify every 1 delay 0 check yes\n"
+        "compute pl all pair/local p13 p14 p15\n"
+        "timestep 1e-6\n"
+        "thermo 0\n"
+        "run 0\n");
   }
 
   ContactSample at(double delta)
@@ -119,7 +122,7 @@ public:
 
   LammpsSession &lmp() { return lmp_; }
 
-private:
+ private:
   LudingParams p_;
   LammpsSession lmp_;
 };
