@@ -27,3 +27,5 @@ splitbottom_plugin_test(test_luding_law)
 
 splitbottom_plugin_test(test_plugin_loading)
 splitbottom_plugin_test(test_coefficients)
+splitbottom_plugin_test(test_restart_mpi)
+splitbottom_plugin_test(test_cohesion)

@@ -1,0 +1,182 @@
+// Per-contact history survives restarts, MPI decompositions and neighbour rebuilds.
+//
+// A small plastically compacted packing (strong gravity, kp = 2 k1 so that histories matter) is
+// made once; the tests continue it under shear in different ways and compare atom by atom.
+#include "lmp_process.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+using namespace splitbottom::test;
+
+namespace {
+
+const std::string setup = R"deck(
+plugin load ${plugin}
+units si
+atom_style sphere
+atom_modify map array
+boundary p p f
+newton ${newton}
+comm_modify vel yes
+)deck";
+
+const std::string model = R"deck(
+neighbor 0.0003 bin
+neigh_modify every 1 delay 0 check yes
+fix floor all wall/gran granular hooke 100 0.002 damping velocity tangential linear_history 28.57 0.25 0.3 zplane 0 NULL
+fix g all gravity 98.1 vector 0 0 -1
+fix int all nve/sphere
+compute pl all pair/local p13 p14 p15
+thermo 500
+)deck";
+
+const std::string make_packing = setup + R"deck(
+region box block 0 0.0154 0 0.0154 0 0.03
+create_box 1 box
+lattice sc 0.0022
+region fill block 0 0.0154 0 0.0154 0.001 0.02 units box
+create_atoms 1 region fill
+variable d atom 0.0016+0.0005*((id*0.6180339887)-floor(id*0.6180339887))
+set type 1 diameter v_d
+set type 1 density 2000
+pair_style granular ${cut}
+pair_coeff * * luding 100 0.002 200 50 0.05 damping velocity tangential linear_history 28.57 0.25 0.3
+timestep 2e-5
+)deck" + model + R"deck(
+run 3000
+write_restart packing.restart
+)deck";
+
+// continues the packing from its restart file under shear; dumps forces and contacts
+std::string continue_deck(const std::string &restart, int steps)
+{
+  return setup + "read_restart " + restart + "\n" + model + R"deck(
+velocity all ramp vx 0 0.05 z 0 0.02 sum yes
+dump f all custom )deck" +
+         std::to_string(steps) + R"deck( forces.dump id x y z fx fy fz tqx tqy tqz
+dump_modify f sort id format float %.17g
+dump c all local )deck" +
+         std::to_string(steps) + R"deck( contacts.dump c_pl[*]
+dump_modify c format float %.17g
+run )deck" +
+         std::to_string(steps) + "\n";
+}
+
+std::string vars(const std::string &newton, const std::string &cut)
+{
+  return "-var plugin " SPLITBOTTOM_PLUGIN_PATH " -var newton " + newton + " -var cut '" + cut +
+         "'";
+}
+
+// largest difference between two dumps, relative to the largest value of each column group
+double max_rel_diff(const std::vector<std::vector<double>> &a,
+                    const std::vector<std::vector<double>> &b, std::size_t first, std::size_t last)
+{
+  EXPECT_EQ(a.size(), b.size());
+  double scale = 0.0, diff = 0.0;
+  for (std::size_t i = 0; i < std::min(a.size(), b.size()); i++)
+    for (std::size_t k = first; k < last; k++) {
+      scale = std::max(scale, std::fabs(a[i][k]));
+      diff = std::max(diff, std::fabs(a[i][k] - b[i][k]));
+    }
+  return scale > 0.0 ? diff / scale : diff;
+}
+
+class History : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite()
+  {
+    for (const char *cut : {"", "0.0025"}) {
+      auto run = run_lmp(std::string("packing") + (*cut ? "-cut" : ""), make_packing, 1, "",
+                         vars("on", cut));
+      ASSERT_EQ(run.exit_code, 0) << run.output;
+      packing(cut) = run.dir / "packing.restart";
+    }
+  }
+
+  static std::filesystem::path &packing(const std::string &cut)
+  {
+    static std::filesystem::path auto_cut, global_cut;
+    return cut.empty() ? auto_cut : global_cut;
+  }
+
+  static LmpRun continued(const std::string &name, int nproc, const std::string &newton,
+                          const std::string &cut = "", int steps = 200)
+  {
+    auto run =
+        run_lmp(name, continue_deck(packing(cut).string(), steps), nproc, "", vars(newton, cut));
+    EXPECT_EQ(run.exit_code, 0) << run.output;
+    return run;
+  }
+};
+
+} // namespace
+
+TEST_F(History, PackingHasPlasticAndAdhesiveContacts)
+{
+  auto run = continued("branches", 1, "on", "", 1);
+  const auto contacts = last_dump_frame(run.dir / "contacts.dump");
+  int counts[5] = {0, 0, 0, 0, 0};
+  for (const auto &c : contacts) counts[static_cast<int>(c[0])]++;
+  // the tests below are only meaningful if histories matter
+  EXPECT_GT(counts[1] + counts[2] + counts[3] + counts[4], 300);
+  EXPECT_GT(counts[2], 50) << "few contacts on un/reloading branches";
+  for (const auto &c : contacts) EXPECT_GE(c[1], 0.0) << "negative maximum overlap";
+}
+
+TEST_F(History, OneAndTwoRanksGiveTheSameForces)
+{
+  auto serial = continued("np1", 1, "on");
+  auto parallel = continued("np2", 2, "on");
+  const auto a = last_dump_frame(serial.dir / "forces.dump");
+  const auto b = last_dump_frame(parallel.dir / "forces.dump");
+  ASSERT_GT(a.size(), 300u);
+  EXPECT_LT(max_rel_diff(a, b, 1, 4), 1e-12) << "positions";
+  EXPECT_LT(max_rel_diff(a, b, 4, 7), 1e-8) << "forces";
+  EXPECT_LT(max_rel_diff(a, b, 7, 10), 1e-8) << "torques";
+}
+
+TEST_F(History, NewtonOffGivesTheSameForces)
+{
+  auto on = continued("newton-on", 2, "on");
+  auto off = continued("newton-off", 2, "off");
+  const auto a = last_dump_frame(on.dir / "forces.dump");
+  const auto b = last_dump_frame(off.dir / "forces.dump");
+  EXPECT_LT(max_rel_diff(a, b, 4, 7), 1e-8) << "forces";
+}
+
+TEST_F(History, RestartContinuesLikeAnUninterruptedRun)
+{
+  // LAMMPS itself does not continue bit for bit across a run boundary (the setup step re-evaluates
+  // the tangential history without updating it; stock hooke shows the same), so the reference is
+  // the same two runs of 100 steps in one deck, and the restart file is the only difference.
+  for (const std::string cut : {"", "0.0025"}) {
+    const std::string first = continue_deck(packing(cut).string(), 100);
+    auto straight = run_lmp("straight" + cut, first + "run 100\n", 1, "", vars("on", cut));
+    ASSERT_EQ(straight.exit_code, 0) << straight.output;
+    auto part1 =
+        run_lmp("part1" + cut, first + "write_restart half.restart\n", 1, "", vars("on", cut));
+    ASSERT_EQ(part1.exit_code, 0) << part1.output;
+    auto part2 =
+        run_lmp("part2" + cut,
+                setup + "read_restart " + (part1.dir / "half.restart").string() + "\n" + model +
+                    "dump f all custom 100 forces.dump id x y z fx fy fz tqx tqy tqz\n"
+                    "dump_modify f sort id format float %.17g\nrun 100\n",
+                1, "", vars("on", cut));
+    ASSERT_EQ(part2.exit_code, 0) << part2.output;
+
+    const auto a = last_dump_frame(straight.dir / "forces.dump");
+    const auto b = last_dump_frame(part2.dir / "forces.dump");
+    ASSERT_GT(a.size(), 300u);
+    EXPECT_LT(max_rel_diff(a, b, 1, 4), 1e-13) << "positions, cutoff '" << cut << "'";
+    EXPECT_LT(max_rel_diff(a, b, 4, 7), 1e-10) << "forces, cutoff '" << cut << "'";
+    EXPECT_LT(max_rel_diff(a, b, 7, 10), 1e-10) << "torques, cutoff '" << cut << "'";
+    // the global cutoff came back from the restart file (0.0025 + skin 0.0003)
+    if (!cut.empty())
+      EXPECT_TRUE(part2.contains("master list distance cutoff = 0.0028")) << part2.output;
+  }
+}
