@@ -1,6 +1,9 @@
 // Runs the pinned lmp executable on a deck in a scratch folder, for tests.
 #pragma once
 
+#include <gtest/gtest.h>
+#include <unistd.h>
+
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -20,10 +23,26 @@ struct LmpRun {
   bool contains(const std::string &text) const { return output.find(text) != std::string::npos; }
 };
 
-// Scratch folders are kept under the test's working directory (the build tree), one per run.
+// Scratch folders live under the test's working directory (the build tree), one folder per test
+// process so that tests can run in parallel; a process that passed removes its folder.
+inline std::filesystem::path scratch_root()
+{
+  return std::filesystem::current_path() / "scratch" / std::to_string(getpid());
+}
+
+class ScratchCleanup : public ::testing::Environment {
+ public:
+  void TearDown() override
+  {
+    if (!::testing::UnitTest::GetInstance()->Failed()) std::filesystem::remove_all(scratch_root());
+  }
+};
+inline ::testing::Environment *const scratch_cleanup =
+    ::testing::AddGlobalTestEnvironment(new ScratchCleanup);
+
 inline std::filesystem::path scratch_dir(const std::string &name)
 {
-  auto dir = std::filesystem::current_path() / "scratch" / name;
+  auto dir = scratch_root() / name;
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;

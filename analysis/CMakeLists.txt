@@ -1,0 +1,42 @@
+# Post-run analysis: erf fits of the angular-velocity profile per height, Unger's law for the band
+# centre Rc(z) and Ries' law for the band width W(z), plus the `sbtool` command-line front end.
+
+find_package(GSL REQUIRED)
+find_package(fmt CONFIG REQUIRED)
+find_package(nlohmann_json 3 CONFIG REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+
+add_library(splitbottom_analysis STATIC
+  src/band_analysis.cpp
+  src/band_report.cpp
+  src/erf_profile_fit.cpp
+  src/fit_result.cpp
+  src/least_squares.cpp
+  src/profile.cpp
+  src/profile_io.cpp
+  src/ries_fit.cpp
+  src/synthetic_profile.cpp
+  src/unger_fit.cpp
+)
+add_library(splitbottom::analysis ALIAS splitbottom_analysis)
+target_include_directories(splitbottom_analysis
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_compile_features(splitbottom_analysis PUBLIC cxx_std_17)
+# GSL, fmt and JSON stay out of the public headers, so consumers only need them at link time.
+target_link_libraries(splitbottom_analysis PRIVATE GSL::gsl fmt::fmt nlohmann_json::nlohmann_json)
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(splitbottom_analysis PRIVATE -Wall -Wextra -Wpedantic -Wshadow)
+endif()
+
+add_executable(sbtool
+  tool/main.cpp
+  tool/fit_command.cpp
+  tool/plot_command.cpp
+  tool/synth_command.cpp
+)
+target_link_libraries(sbtool PRIVATE splitbottom_analysis CLI11::CLI11 fmt::fmt)
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(sbtool PRIVATE -Wall -Wextra -Wpedantic -Wshadow)
+endif()
+install(TARGETS sbtool RUNTIME DESTINATION bin)

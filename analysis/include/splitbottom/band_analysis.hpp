@@ -1,0 +1,53 @@
+#pragma once
+
+// The shear band of one run: erf fits per height row, then Unger's law on Rc(z) and Ries' law on
+// W(z) over the rows that fitted.
+
+#include "splitbottom/erf_profile_fit.hpp"
+#include "splitbottom/fit_result.hpp"
+#include "splitbottom/profile.hpp"
+#include "splitbottom/ries_fit.hpp"
+#include "splitbottom/unger_fit.hpp"
+
+#include <cstddef>
+#include <vector>
+
+namespace splitbottom {
+
+struct BandAnalysisOptions {
+  double H_m = 0.0;  // filling height [m] (from the density profile)
+  double Rs_m = 0.0; // split radius [m]
+  // Rows with zmin_over_H <= z/H <= zmax_over_H are fitted (Table I of the paper uses 0.1-1,
+  // narrowed to 0.1-0.6 at strong cohesion).
+  double zmin_over_H = 0.1;
+  double zmax_over_H = 1.0;
+  ErfFitOptions erf;
+  UngerFitOptions unger;
+  RiesFitOptions ries;
+};
+
+struct BandRow {
+  double z_m = 0.0;
+  std::size_t n_points = 0;
+  FitResult erf; // parameters A1, A2, Rc, W when ok; status and reason otherwise
+};
+
+struct BandAnalysis {
+  double H_m = 0.0;
+  double Rs_m = 0.0;
+  double zmin_over_H = 0.0; // the range actually used
+  double zmax_over_H = 0.0;
+  std::vector<BandRow> rows;          // every row in range, ascending z
+  std::size_t rows_outside_range = 0; // rows of the profile that were not fitted
+  FitResult unger;                    // "beta"
+  FitResult ries;                     // "Wtop" [m], "gamma"
+
+  std::size_t rows_ok() const;
+  bool ok() const { return unger.ok() && ries.ok(); }
+};
+
+// Throws std::invalid_argument for H <= 0, Rs <= H or an empty/inverted z range; data problems
+// are reported through the statuses instead.
+BandAnalysis analyse_band(const Profile &profile, const BandAnalysisOptions &options);
+
+} // namespace splitbottom

@@ -1,0 +1,61 @@
+#pragma once
+
+// The sbtool subcommands. Each registers its options on the app and runs after parsing; run_*
+// returns the process exit code and lets std::exception escape for main to report.
+
+#include <CLI/CLI.hpp>
+
+#include <cstdint>
+#include <string>
+
+namespace sbtool {
+
+// Documented in `sbtool --help`.
+enum ExitCode : int {
+  exit_ok = 0,
+  exit_fit_failed = 1, // the input was read but a fit failed; the failure is reported
+  exit_usage = 2,      // bad options, unreadable or malformed input, missing external tool
+};
+
+struct FitArgs {
+  std::string profile;
+  double H_m = 0.0;
+  double Rs_m = 0.0;
+  double zmin_over_H = 0.1;
+  double zmax_over_H = 1.0;
+  bool absolute_sigma = false;
+  std::string csv_out;
+  std::string json_out;
+};
+CLI::App *add_fit_command(CLI::App &app, FitArgs &args);
+int run_fit(const FitArgs &args);
+
+struct SynthArgs {
+  std::string out;
+  double A1 = 0.5, A2 = 0.5;
+  double beta = 2.52;
+  double Wtop_m = 0.0117, gamma = 0.507;
+  double H_m = 0.0365, Rs_m = 0.085;
+  double r_min_m = 0.02, r_max_m = 0.105;
+  int n_r = 44, n_z = 18;
+  double noise = 0.01;
+  std::uint64_t seed = 1;
+};
+CLI::App *add_synth_command(CLI::App &app, SynthArgs &args);
+int run_synth(const SynthArgs &args);
+
+struct PlotArgs {
+  std::string profile;
+  std::string out;
+  std::string what = "bands";
+  double H_m = 0.0;
+  double Rs_m = 0.0;
+  double zmin_over_H = 0.1;
+  double zmax_over_H = 1.0;
+  std::string gnuplot = "gnuplot";
+  std::string keep_dir;
+};
+CLI::App *add_plot_command(CLI::App &app, PlotArgs &args);
+int run_plot(const PlotArgs &args);
+
+} // namespace sbtool

@@ -1,0 +1,82 @@
+#include "commands.hpp"
+
+#include "splitbottom/band_analysis.hpp"
+#include "splitbottom/band_report.hpp"
+#include "splitbottom/profile_io.hpp"
+
+#include <fmt/format.h>
+
+#include <cstdio>
+#include <fstream>
+#include <stdexcept>
+
+namespace sbtool {
+namespace {
+
+std::ofstream open_output(const std::string &path)
+{
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error(fmt::format("{}: cannot open for writing", path));
+  return out;
+}
+
+} // namespace
+
+CLI::App *add_fit_command(CLI::App &app, FitArgs &args)
+{
+  auto *cmd = app.add_subcommand(
+      "fit", "Fit the erf profile per height, then Unger's law (beta) and Ries' law (Wtop, gamma)");
+  cmd->add_option("--profile", args.profile, "Profile CSV with columns r, z, omega, sigma")
+      ->required();
+  cmd->add_option("--H", args.H_m, "Filling height [m]")->required()->check(CLI::PositiveNumber);
+  cmd->add_option("--Rs", args.Rs_m, "Split radius [m]")->required()->check(CLI::PositiveNumber);
+  cmd->add_option("--zmin", args.zmin_over_H, "Lowest z/H fitted")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--zmax", args.zmax_over_H, "Highest z/H fitted")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1.0));
+  cmd->add_flag("--absolute-sigma", args.absolute_sigma,
+                "Treat sigma as true standard errors (default: relative weights, errors scaled "
+                "by chi2/dof)");
+  cmd->add_option("--csv", args.csv_out, "Write the per-row fits as CSV");
+  cmd->add_option("--json", args.json_out, "Write all fits as JSON");
+  return cmd;
+}
+
+int run_fit(const FitArgs &args)
+{
+  const auto profile = splitbottom::read_profile_csv(args.profile);
+
+  splitbottom::BandAnalysisOptions options;
+  options.H_m = args.H_m;
+  options.Rs_m = args.Rs_m;
+  options.zmin_over_H = args.zmin_over_H;
+  options.zmax_over_H = args.zmax_over_H;
+  const auto scale =
+      args.absolute_sigma ? splitbottom::SigmaScale::absolute : splitbottom::SigmaScale::relative;
+  options.erf.sigma_scale = options.unger.sigma_scale = options.ries.sigma_scale = scale;
+  const auto analysis = splitbottom::analyse_band(profile, options);
+
+  fmt::print("profile: {} ({} samples)\n", args.profile, profile.size());
+  fmt::print("{}", splitbottom::band_analysis_summary(analysis));
+
+  if (!args.csv_out.empty()) {
+    auto out = open_output(args.csv_out);
+    splitbottom::write_band_rows_csv(out, analysis);
+  }
+  if (!args.json_out.empty()) {
+    auto out = open_output(args.json_out);
+    out << splitbottom::band_analysis_json(analysis) << '\n';
+  }
+
+  if (!analysis.ok()) {
+    fmt::print(stderr, "sbtool fit: fit failed:{}{}\n",
+               analysis.unger.ok() ? "" : " Unger (" + analysis.unger.reason + ")",
+               analysis.ries.ok() ? "" : " Ries (" + analysis.ries.reason + ")");
+    return exit_fit_failed;
+  }
+  return exit_ok;
+}
+
+} // namespace sbtool

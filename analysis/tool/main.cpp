@@ -1,0 +1,43 @@
+// sbtool: shear-band analysis for split-bottom cell runs.
+
+#include "commands.hpp"
+
+#include <fmt/format.h>
+
+#include <cstdio>
+#include <exception>
+
+int main(int argc, char **argv)
+{
+  CLI::App app{"sbtool: shear-band analysis of split-bottom cell profiles\n\n"
+               "Exit codes: 0 success, 1 a fit failed (reported), 2 bad usage, unreadable input "
+               "or a missing external tool.",
+               "sbtool"};
+  app.require_subcommand(1);
+  app.fallthrough(false);
+
+  sbtool::FitArgs fit_args;
+  sbtool::SynthArgs synth_args;
+  sbtool::PlotArgs plot_args;
+  auto *fit = sbtool::add_fit_command(app, fit_args);
+  auto *synth = sbtool::add_synth_command(app, synth_args);
+  auto *plot = sbtool::add_plot_command(app, plot_args);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError &e) {
+    // --help and friends exit 0; every real parse error is "bad usage".
+    const int code = app.exit(e);
+    return code == 0 ? sbtool::exit_ok : sbtool::exit_usage;
+  }
+
+  try {
+    if (*fit) return sbtool::run_fit(fit_args);
+    if (*synth) return sbtool::run_synth(synth_args);
+    if (*plot) return sbtool::run_plot(plot_args);
+  } catch (const std::exception &e) {
+    fmt::print(stderr, "sbtool: error: {}\n", e.what());
+    return sbtool::exit_usage;
+  }
+  return sbtool::exit_usage;
+}
