@@ -19,6 +19,10 @@ function(splitbottom_plugin_test name)
     SPLITBOTTOM_LMP="${LAMMPS_EXECUTABLE}"
     SPLITBOTTOM_MPIEXEC="${MPIEXEC_PROGRAM}"
     SPLITBOTTOM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  if(LAMMPS_UPSTREAM_ROOT)
+    target_compile_definitions(${name} PRIVATE
+      SPLITBOTTOM_UPSTREAM_LMP="${LAMMPS_UPSTREAM_ROOT}/bin/lmp")
+  endif()
   add_dependencies(${name} ludingplugin)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS plugin)
 endfunction()

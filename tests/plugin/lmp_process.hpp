@@ -50,7 +50,8 @@ inline std::filesystem::path scratch_dir(const std::string &name)
 
 // `env` is a list of NAME=value prefixed to the command; nproc > 1 runs under mpirun.
 inline LmpRun run_lmp(const std::string &name, const std::string &deck, int nproc = 1,
-                      const std::string &env = "", const std::string &lmp_args = "")
+                      const std::string &env = "", const std::string &lmp_args = "",
+                      const std::string &lmp = SPLITBOTTOM_LMP)
 {
   LmpRun run;
   run.dir = scratch_dir(name);
@@ -59,9 +60,8 @@ inline LmpRun run_lmp(const std::string &name, const std::string &deck, int npro
   if (nproc > 1)
     launcher = std::string(SPLITBOTTOM_MPIEXEC) + " --oversubscribe --allow-run-as-root -np " +
                std::to_string(nproc) + " ";
-  const std::string cmd = "cd '" + run.dir.string() + "' && env " + env + " " + launcher +
-                          SPLITBOTTOM_LMP + " -nocite -log log.lammps " + lmp_args +
-                          " -in in.deck > screen.txt 2>&1";
+  const std::string cmd = "cd '" + run.dir.string() + "' && env " + env + " " + launcher + lmp +
+                          " -nocite -log log.lammps " + lmp_args + " -in in.deck > screen.txt 2>&1";
   const int status = std::system(cmd.c_str());
   run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   std::ifstream in(run.dir / "screen.txt");

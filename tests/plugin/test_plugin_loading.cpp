@@ -51,3 +51,46 @@ TEST(PluginLoading, AutomaticThroughLammpsPluginPath)
   ASSERT_EQ(run.exit_code, 0) << run.output;
   EXPECT_TRUE(run.contains("DMAX_SUM 1.0000000000e-04")) << run.output;
 }
+
+#ifdef SPLITBOTTOM_UPSTREAM_LMP
+// The sub model's two files dropped into LAMMPS's src/GRANULAR (no plugin) give the same run.
+TEST(PluginLoading, BuiltIntoLammpsMatchesThePlugin)
+{
+  const std::string collision = R"deck(
+units si
+atom_style sphere
+atom_modify map array
+boundary f f f
+comm_modify vel yes
+region box block -0.01 0.01 -0.01 0.01 -0.01 0.01
+create_box 1 box
+create_atoms 1 single 0 0 0
+create_atoms 1 single 0.0023 0.0003 0
+set type 1 diameter 0.0022 density 2000
+velocity all set 0 0 0
+group two id 2
+velocity two set -0.3 0 0
+pair_style granular
+pair_coeff * * luding 100 0.0005 110 200 0.05 damping velocity tangential linear_history 28.57 0.25 0.3
+compute pl all pair/local p13 p14 p15
+compute s all reduce sum c_pl[2] inputs local
+fix int all nve/sphere
+timestep 2e-6
+thermo_style custom step c_s
+run 20000
+print "STATE $(x[2]:%.15e) $(vx[2]:%.15e) $(omegaz[2]:%.15e) $(c_s:%.15e)"
+)deck";
+  auto plugin = run_lmp("collide-plugin", "plugin load " SPLITBOTTOM_PLUGIN_PATH "\n" + collision);
+  ASSERT_EQ(plugin.exit_code, 0) << plugin.output;
+  auto builtin = run_lmp("collide-builtin", collision, 1, "", "", SPLITBOTTOM_UPSTREAM_LMP);
+  ASSERT_EQ(builtin.exit_code, 0) << builtin.output;
+  EXPECT_FALSE(builtin.contains("Loading plugin")) << builtin.output;
+  const auto state = [](const LmpRun &run) {
+    const auto at = run.output.find("STATE ");
+    return at == std::string::npos ? std::string()
+                                   : run.output.substr(at, run.output.find('\n', at) - at);
+  };
+  ASSERT_FALSE(state(plugin).empty()) << plugin.output;
+  EXPECT_EQ(state(plugin), state(builtin));
+}
+#endif
