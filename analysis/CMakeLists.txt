@@ -1,5 +1,6 @@
-# Post-run analysis: erf fits of the angular-velocity profile per height, Unger's law for the band
-# centre Rc(z) and Ries' law for the band width W(z), plus the `sbtool` command-line front end.
+# Post-run analysis: time-averaged fields and the filling height from fix ave/chunk output, erf
+# fits of the angular-velocity profile per height, Unger's law for the band centre Rc(z) and Ries'
+# law for the band width W(z), plus the `sbtool` command-line front end.
 
 find_package(GSL REQUIRED)
 find_package(fmt CONFIG REQUIRED)
@@ -8,8 +9,12 @@ find_package(CLI11 CONFIG REQUIRED)
 
 add_library(splitbottom_analysis STATIC
   src/band_analysis.cpp
+  src/axisymmetric_fields.cpp
   src/band_report.cpp
+  src/chunk_io.cpp
   src/erf_profile_fit.cpp
+  src/fields_report.cpp
+  src/filling_height.cpp
   src/fit_result.cpp
   src/least_squares.cpp
   src/profile.cpp
@@ -31,6 +36,7 @@ endif()
 
 add_executable(sbtool
   tool/main.cpp
+  tool/fields_command.cpp
   tool/fit_command.cpp
   tool/plot_command.cpp
   tool/synth_command.cpp

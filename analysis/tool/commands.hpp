@@ -19,7 +19,8 @@ enum ExitCode : int {
 
 struct FitArgs {
   std::string profile;
-  double H_m = 0.0;
+  std::string H;           // a height in m, or "auto": take it from fields_json
+  std::string fields_json; // written by `sbtool fields --json`
   double Rs_m = 0.0;
   double zmin_over_H = 0.1;
   double zmax_over_H = 1.0;
@@ -29,6 +30,23 @@ struct FitArgs {
 };
 CLI::App *add_fit_command(CLI::App &app, FitArgs &args);
 int run_fit(const FitArgs &args);
+
+struct FieldsArgs {
+  std::string chunks;
+  double rot_rad_per_s = 0.0;
+  double timestep_s = 0.0; // 0: not given
+  std::size_t skip_blocks = 0;
+  double skip_time_s = 0.0;
+  std::size_t min_blocks = 3;
+  double min_sigma = 1e-6;
+  std::string r_column = "Coord1";
+  std::string z_column = "Coord2";
+  bool allow_incomplete = false;
+  std::string out;
+  std::string json_out;
+};
+CLI::App *add_fields_command(CLI::App &app, FieldsArgs &args);
+int run_fields(const FieldsArgs &args);
 
 struct SynthArgs {
   std::string out;

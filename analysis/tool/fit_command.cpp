@@ -2,6 +2,7 @@
 
 #include "splitbottom/band_analysis.hpp"
 #include "splitbottom/band_report.hpp"
+#include "splitbottom/fields_report.hpp"
 #include "splitbottom/profile_io.hpp"
 
 #include <fmt/format.h>
@@ -9,6 +10,7 @@
 #include <cstdio>
 #include <fstream>
 #include <stdexcept>
+#include <string>
 
 namespace sbtool {
 namespace {
@@ -20,6 +22,24 @@ std::ofstream open_output(const std::string &path)
   return out;
 }
 
+// --H as a number, or with --H auto the filling height in the fields JSON.
+double filling_height(const FitArgs &args)
+{
+  if (args.H != "auto") {
+    if (!args.fields_json.empty())
+      throw std::runtime_error("--fields is only read with --H auto; give one or the other");
+    return std::stod(args.H); // validated as a positive number by the option
+  }
+  if (args.fields_json.empty())
+    throw std::runtime_error("--H auto needs --fields FIELDS.json (from `sbtool fields --json`)");
+  const auto h = splitbottom::read_filling_height_json(args.fields_json);
+  if (!h.ok())
+    throw std::runtime_error(fmt::format("{}: no filling height to use for --H auto ({}: {})",
+                                         args.fields_json, splitbottom::to_string(h.status),
+                                         h.reason));
+  return h.H_m;
+}
+
 } // namespace
 
 CLI::App *add_fit_command(CLI::App &app, FitArgs &args)
@@ -28,7 +48,19 @@ CLI::App *add_fit_command(CLI::App &app, FitArgs &args)
       "fit", "Fit the erf profile per height, then Unger's law (beta) and Ries' law (Wtop, gamma)");
   cmd->add_option("--profile", args.profile, "Profile CSV with columns r, z, omega, sigma")
       ->required();
-  cmd->add_option("--H", args.H_m, "Filling height [m]")->required()->check(CLI::PositiveNumber);
+  const CLI::Validator height_value(
+      [](std::string &text) -> std::string {
+        if (text == "auto") return {};
+        return CLI::PositiveNumber(text);
+      },
+      "POSITIVE|auto");
+  cmd->add_option(
+         "--H", args.H,
+         "Filling height [m], or 'auto' for the one `sbtool fields` found (needs --fields)")
+      ->required()
+      ->check(height_value);
+  cmd->add_option("--fields", args.fields_json,
+                  "Fields JSON written by `sbtool fields --json`, the source of --H auto");
   cmd->add_option("--Rs", args.Rs_m, "Split radius [m]")->required()->check(CLI::PositiveNumber);
   cmd->add_option("--zmin", args.zmin_over_H, "Lowest z/H fitted")
       ->capture_default_str()
@@ -46,10 +78,11 @@ CLI::App *add_fit_command(CLI::App &app, FitArgs &args)
 
 int run_fit(const FitArgs &args)
 {
+  const double H_m = filling_height(args);
   const auto profile = splitbottom::read_profile_csv(args.profile);
 
   splitbottom::BandAnalysisOptions options;
-  options.H_m = args.H_m;
+  options.H_m = H_m;
   options.Rs_m = args.Rs_m;
   options.zmin_over_H = args.zmin_over_H;
   options.zmax_over_H = args.zmax_over_H;
@@ -59,6 +92,7 @@ int run_fit(const FitArgs &args)
   const auto analysis = splitbottom::analyse_band(profile, options);
 
   fmt::print("profile: {} ({} samples)\n", args.profile, profile.size());
+  if (args.H == "auto") fmt::print("H = {} m (from {})\n", H_m, args.fields_json);
   fmt::print("{}", splitbottom::band_analysis_summary(analysis));
 
   if (!args.csv_out.empty()) {

@@ -10,15 +10,17 @@
 int main(int argc, char **argv)
 {
   CLI::App app{"sbtool: shear-band analysis of split-bottom cell profiles\n\n"
-               "Exit codes: 0 success, 1 a fit failed (reported), 2 bad usage, unreadable input "
-               "or a missing external tool.",
+               "Exit codes: 0 success, 1 a fit failed or H was not found (reported), 2 bad usage, "
+               "unreadable input or a missing external tool.",
                "sbtool"};
   app.require_subcommand(1);
   app.fallthrough(false);
 
+  sbtool::FieldsArgs fields_args;
   sbtool::FitArgs fit_args;
   sbtool::SynthArgs synth_args;
   sbtool::PlotArgs plot_args;
+  auto *fields = sbtool::add_fields_command(app, fields_args);
   auto *fit = sbtool::add_fit_command(app, fit_args);
   auto *synth = sbtool::add_synth_command(app, synth_args);
   auto *plot = sbtool::add_plot_command(app, plot_args);
@@ -32,6 +34,7 @@ int main(int argc, char **argv)
   }
 
   try {
+    if (*fields) return sbtool::run_fields(fields_args);
     if (*fit) return sbtool::run_fit(fit_args);
     if (*synth) return sbtool::run_synth(synth_args);
     if (*plot) return sbtool::run_plot(plot_args);

@@ -1,8 +1,11 @@
 find_package(nlohmann_json 3 CONFIG REQUIRED)
 
 add_executable(splitbottom_analysis_tests
+  axisymmetric_fields_test.cpp
   band_analysis_test.cpp
+  chunk_io_test.cpp
   erf_profile_fit_test.cpp
+  filling_height_test.cpp
   profile_io_test.cpp
   ries_fit_test.cpp
   unger_fit_test.cpp

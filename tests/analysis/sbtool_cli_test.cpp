@@ -1,14 +1,22 @@
 // Runs the built sbtool binary (path from the build system) the way a user or script would.
 
+#include "chunk_file_support.hpp"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <sstream>
 #include <string>
 #include <sys/wait.h>
+#include <utility>
+#include <vector>
 
 namespace {
 
@@ -148,6 +156,199 @@ TEST_F(SbtoolCli, PlotWritesPng)
     in.read(magic.data(), magic.size());
     EXPECT_EQ(std::string(magic.data() + 1, 3), "PNG") << what;
   }
+}
+
+// --- sbtool fields ------------------------------------------------------------------------------
+
+constexpr double kRot = 0.5;    // rad/s
+constexpr double kGrain = 4e-6; // kg
+constexpr double kRho = 1400.0; // kg/m^3
+
+// The omega(r, z) of a profile CSV written by `sbtool synth`, on its grid.
+struct GridProfile {
+  splitbottom::test::ChunkGrid grid;
+  std::map<std::pair<std::size_t, std::size_t>, double> omega; // (ir, iz)
+};
+
+GridProfile read_synth_csv(const std::string &path)
+{
+  std::ifstream in(path);
+  std::vector<std::array<double, 3>> rows; // r, z, omega
+  bool header = false;
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    if (!header) {
+      EXPECT_EQ(line, "r,z,omega,sigma");
+      header = true;
+      continue;
+    }
+    std::replace(line.begin(), line.end(), ',', ' ');
+    std::istringstream fields(line);
+    std::array<double, 3> v{};
+    fields >> v[0] >> v[1] >> v[2];
+    rows.push_back(v);
+  }
+  GridProfile p;
+  for (const auto &v : rows) {
+    p.grid.r_m.push_back(v[0]);
+    p.grid.z_m.push_back(v[1]);
+  }
+  for (auto *axis : {&p.grid.r_m, &p.grid.z_m}) {
+    std::sort(axis->begin(), axis->end());
+    axis->erase(std::unique(axis->begin(), axis->end()), axis->end());
+  }
+  auto index = [](const std::vector<double> &axis, double x) {
+    return static_cast<std::size_t>(std::lower_bound(axis.begin(), axis.end(), x) - axis.begin());
+  };
+  for (const auto &v : rows) p.omega[{index(p.grid.r_m, v[0]), index(p.grid.z_m, v[1])}] = v[2];
+  return p;
+}
+
+// A chunk file with the synth profile as its velocity field below the synth H, empty rows above
+// it, and a first block that is start-up transient (everything still at rest). Blocks k >= 1
+// scatter by +-0.01 about the profile. Block k is written at timestep 1000 (k + 1).
+std::string chunks_from_synth(const GridProfile &p, int n_blocks, int extra_rows = 6)
+{
+  auto grid = p.grid;
+  const std::size_t n_z = grid.z_m.size();
+  const double dz = grid.z_m[1] - grid.z_m[0];
+  for (int j = 0; j < extra_rows; ++j) grid.z_m.push_back(grid.z_m.back() + dz);
+  return splitbottom::test::chunk_file_text(
+      grid, n_blocks, 1000, 1000, [&](int k, std::size_t ir, std::size_t iz) {
+        splitbottom::test::ChunkBinValues v;
+        if (iz >= n_z) return v;
+        const double omega = k == 0 ? 0.0 : p.omega.at({ir, iz}) + (k % 2 ? 0.01 : -0.01);
+        v.count = 3.0;
+        v.density = kRho;
+        v.mass = kGrain;
+        v.mvphi = kGrain * omega * kRot * grid.r_m[ir];
+        return v;
+      });
+}
+
+void write_file(const std::string &path, const std::string &text)
+{
+  std::ofstream(path) << text;
+}
+
+TEST_F(SbtoolCli, FieldsThenFitWithAutoH)
+{
+  const auto synth = path("synth.csv"), chunks = path("omega_rz.txt");
+  ASSERT_EQ(run("synth --beta 2.3 --seed 5 --out '" + synth + "'").exit_code, 0);
+  write_file(chunks, chunks_from_synth(read_synth_csv(synth), 5));
+
+  const auto profile = path("profile.csv"), fields = path("fields.json");
+  auto r = run("fields --chunks '" + chunks + "' --rot 0.5 --skip-blocks 1 --out '" + profile +
+               "' --json '" + fields + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("H = 0.0365 m"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("blocks used: 4 (skipped 1)"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("bins kept: 792 of 1056"), std::string::npos) << r.output;
+  std::ifstream fin(fields);
+  const auto fj = nlohmann::json::parse(fin);
+  EXPECT_EQ(fj["filling_height"]["status"], "ok");
+  EXPECT_NEAR(fj["filling_height"]["H_m"].get<double>(), 0.0365, 1e-9);
+  EXPECT_EQ(fj["blocks"]["used"], 4);
+  EXPECT_EQ(fj["bins"]["kept"], 792);
+
+  const auto fit = path("fit.json");
+  r = run("fit --profile '" + profile + "' --H auto --fields '" + fields + "' --Rs 0.085 --json '" +
+          fit + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("H = 0.0365"), std::string::npos) << r.output;
+  std::ifstream in(fit);
+  const auto j = nlohmann::json::parse(in);
+  EXPECT_NEAR(j["H_m"].get<double>(), 0.0365, 1e-9);
+  EXPECT_NEAR(j["unger"]["parameters"]["beta"]["value"].get<double>(), 2.3, 0.05) << j.dump(2);
+}
+
+TEST_F(SbtoolCli, FieldsSkipsByTime)
+{
+  const auto synth = path("synth.csv"), chunks = path("omega_rz.txt");
+  ASSERT_EQ(run("synth --nr 12 --nz 6 --out '" + synth + "'").exit_code, 0);
+  write_file(chunks, chunks_from_synth(read_synth_csv(synth), 5));
+  const std::string base =
+      "fields --chunks '" + chunks + "' --rot 0.5 --out '" + path("p.csv") + "'";
+  // Block 1 averages steps 1000-2000: with dt = 1e-4 s it starts at 0.1 s.
+  auto r = run(base + " --timestep 1e-4 --skip-time 0.1");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("blocks used: 4 (skipped 1), steps 2000-5000 (t = 0.2-0.5 s)"),
+            std::string::npos)
+      << r.output;
+  EXPECT_EQ(run(base + " --skip-time 0.1").exit_code, 2); // no --timestep
+  EXPECT_EQ(run(base + " --timestep 1e-4 --skip-time 0.1 --skip-blocks 1").exit_code, 2);
+  r = run(base + " --timestep 1e-4 --skip-time 9");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("all 5 blocks skipped"), std::string::npos) << r.output;
+}
+
+TEST_F(SbtoolCli, FieldsRejectsBadInput)
+{
+  const std::string out = " --rot 0.5 --out '" + path("p.csv") + "'";
+  auto r = run("fields --chunks '" + path("missing.txt") + "'" + out);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("missing.txt: cannot open"), std::string::npos) << r.output;
+
+  const auto synth = path("synth.csv");
+  ASSERT_EQ(run("synth --nr 12 --nz 6 --out '" + synth + "'").exit_code, 0);
+  r = run("fields --chunks '" + synth + "'" + out); // synth CSV: comments, no chunk header
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("synth.csv:2: not fix ave/chunk output"), std::string::npos) << r.output;
+
+  const auto header_only = path("empty_run.txt");
+  write_file(header_only, splitbottom::test::chunk_header());
+  r = run("fields --chunks '" + header_only + "'" + out);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("no blocks"), std::string::npos) << r.output;
+
+  EXPECT_EQ(run("fields --chunks x.txt --out p.csv").exit_code, 2);          // no --rot
+  EXPECT_EQ(run("fields --chunks x.txt --rot -1 --out p.csv").exit_code, 2); // negative rot
+  EXPECT_EQ(run("fields --chunks x.txt --rot 1 --min-blocks 1 --out p.csv").exit_code, 2);
+}
+
+TEST_F(SbtoolCli, FieldsTruncatedFileFailsUnlessAllowed)
+{
+  const auto synth = path("synth.csv"), chunks = path("omega_rz.txt");
+  ASSERT_EQ(run("synth --nr 12 --nz 6 --out '" + synth + "'").exit_code, 0);
+  auto text = chunks_from_synth(read_synth_csv(synth), 6);
+  text.resize(text.size() - 200); // killed while writing the last block
+  write_file(chunks, text);
+  const std::string base =
+      "fields --chunks '" + chunks + "' --rot 0.5 --out '" + path("p.csv") + "'";
+  auto r = run(base);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("omega_rz.txt:"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("incomplete last block"), std::string::npos) << r.output;
+  r = run(base + " --skip-blocks 1 --allow-incomplete --json '" + path("f.json") + "'");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("warning"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("blocks used: 4 (skipped 1)"), std::string::npos) << r.output;
+  std::ifstream in(path("f.json"));
+  EXPECT_TRUE(nlohmann::json::parse(in)["blocks"].contains("dropped_incomplete_block"));
+}
+
+TEST_F(SbtoolCli, FieldsWithoutSurfaceExitsOneAndFitRefusesAutoH)
+{
+  const auto synth = path("synth.csv"), chunks = path("omega_rz.txt");
+  ASSERT_EQ(run("synth --nr 12 --nz 6 --out '" + synth + "'").exit_code, 0);
+  write_file(chunks, chunks_from_synth(read_synth_csv(synth), 4, 0)); // full to the top bin
+  const auto profile = path("p.csv"), fields = path("f.json");
+  auto r = run("fields --chunks '" + chunks + "' --rot 0.5 --out '" + profile + "' --json '" +
+               fields + "'");
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("no_surface"), std::string::npos) << r.output;
+  ASSERT_TRUE(fs::exists(profile)); // written anyway
+  ASSERT_TRUE(fs::exists(fields));
+
+  const std::string fit = "fit --profile '" + profile + "' --Rs 0.085";
+  r = run(fit + " --H auto --fields '" + fields + "'");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("no filling height"), std::string::npos) << r.output;
+  r = run(fit + " --H auto");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("--H auto needs --fields"), std::string::npos) << r.output;
+  EXPECT_EQ(run(fit + " --H 0.0365 --fields '" + fields + "'").exit_code, 2);
+  EXPECT_EQ(run(fit + " --H automatic").exit_code, 2);
 }
 
 } // namespace

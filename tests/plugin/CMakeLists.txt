@@ -18,7 +18,8 @@ function(splitbottom_plugin_test name)
     SPLITBOTTOM_PLUGIN_DIR="$<TARGET_FILE_DIR:ludingplugin>"
     SPLITBOTTOM_LMP="${LAMMPS_EXECUTABLE}"
     SPLITBOTTOM_MPIEXEC="${MPIEXEC_PROGRAM}"
-    SPLITBOTTOM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    SPLITBOTTOM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    SPLITBOTTOM_BUILD_DIR="${PROJECT_BINARY_DIR}")
   if(LAMMPS_UPSTREAM_ROOT)
     target_compile_definitions(${name} PRIVATE
       SPLITBOTTOM_UPSTREAM_LMP="${LAMMPS_UPSTREAM_ROOT}/bin/lmp")
@@ -33,3 +34,27 @@ splitbottom_plugin_test(test_plugin_loading)
 splitbottom_plugin_test(test_coefficients)
 splitbottom_plugin_test(test_restart_mpi)
 splitbottom_plugin_test(test_cohesion)
+
+# the tiny split-bottom scene end to end: one run (a ctest fixture, about a minute on 2 ranks),
+# then checks of its output with the analysis library
+if(SPLITBOTTOM_BUILD_ANALYSIS)
+  set(TINY_SCENE_DIR ${CMAKE_CURRENT_BINARY_DIR}/tiny-scene)
+  add_test(NAME tiny_scene_run
+    COMMAND ${CMAKE_COMMAND} -E env SPLITBOTTOM_BUILD_DIR=${PROJECT_BINARY_DIR}
+      LMP=${LAMMPS_EXECUTABLE} LAMMPS_PLUGIN_PATH=$<TARGET_FILE_DIR:ludingplugin>
+      ${CMAKE_CURRENT_SOURCE_DIR}/run-tiny-scene.sh ${PROJECT_SOURCE_DIR}/inputs/run-scene
+      ${TINY_SCENE_DIR})
+  set_tests_properties(tiny_scene_run PROPERTIES FIXTURES_SETUP tiny_scene LABELS plugin
+    TIMEOUT 900)
+  add_executable(test_tiny_scene test_tiny_scene.cpp)
+  target_link_libraries(test_tiny_scene PRIVATE splitbottom_lammps_library splitbottom_analysis
+    GTest::gtest_main)
+  target_compile_definitions(test_tiny_scene PRIVATE
+    SPLITBOTTOM_PLUGIN_DIR="$<TARGET_FILE_DIR:ludingplugin>"
+    SPLITBOTTOM_LMP="${LAMMPS_EXECUTABLE}"
+    SPLITBOTTOM_MPIEXEC="${MPIEXEC_PROGRAM}"
+    SPLITBOTTOM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    SPLITBOTTOM_TINY_SCENE_DIR="${TINY_SCENE_DIR}")
+  gtest_discover_tests(test_tiny_scene DISCOVERY_TIMEOUT 60
+    PROPERTIES LABELS plugin FIXTURES_REQUIRED tiny_scene)
+endif()

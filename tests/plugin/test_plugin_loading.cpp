@@ -3,6 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <sstream>
+
 using namespace splitbottom::test;
 
 namespace {
@@ -62,14 +65,14 @@ atom_style sphere
 atom_modify map array
 boundary f f f
 comm_modify vel yes
-region box block -0.01 0.01 -0.01 0.01 -0.01 0.01
+region box block -0.05 0.05 -0.05 0.05 -0.05 0.05
 create_box 1 box
 create_atoms 1 single 0 0 0
 create_atoms 1 single 0.0023 0.0003 0
 set type 1 diameter 0.0022 density 2000
 velocity all set 0 0 0
 group two id 2
-velocity two set -0.3 0 0
+velocity two set -0.05 0 0
 pair_style granular
 pair_coeff * * luding 100 0.0005 110 200 0.05 damping velocity tangential linear_history 28.57 0.25 0.3
 compute pl all pair/local p13 p14 p15
@@ -77,20 +80,36 @@ compute s all reduce sum c_pl[2] inputs local
 fix int all nve/sphere
 timestep 2e-6
 thermo_style custom step c_s
-run 20000
-print "STATE $(x[2]:%.15e) $(vx[2]:%.15e) $(omegaz[2]:%.15e) $(c_s:%.15e)"
+thermo 50
+thermo_modify format float %.15e
+run 3000
+print "STATE $(x[2]:%.15e) $(vx[2]:%.15e) $(y[2]:%.15e) $(c_s:%.15e)"
 )deck";
   auto plugin = run_lmp("collide-plugin", "plugin load " SPLITBOTTOM_PLUGIN_PATH "\n" + collision);
   ASSERT_EQ(plugin.exit_code, 0) << plugin.output;
   auto builtin = run_lmp("collide-builtin", collision, 1, "", "", SPLITBOTTOM_UPSTREAM_LMP);
   ASSERT_EQ(builtin.exit_code, 0) << builtin.output;
   EXPECT_FALSE(builtin.contains("Loading plugin")) << builtin.output;
+  // the thermo table (sum of maximum overlaps every 50 steps through the collision) and the end
+  const auto table = [](const LmpRun &run) {
+    const auto from = run.output.find("Step"), to = run.output.find("Loop time");
+    return from == std::string::npos ? std::string() : run.output.substr(from, to - from);
+  };
   const auto state = [](const LmpRun &run) {
     const auto at = run.output.find("STATE ");
     return at == std::string::npos ? std::string()
                                    : run.output.substr(at, run.output.find('\n', at) - at);
   };
   ASSERT_FALSE(state(plugin).empty()) << plugin.output;
+  double dmax = 0.0; // the largest sum of maximum overlaps: the spheres did collide
+  std::istringstream rows(table(plugin));
+  for (std::string line; std::getline(rows, line);) {
+    long step;
+    double value;
+    if (std::istringstream(line) >> step >> value) dmax = std::max(dmax, value);
+  }
+  EXPECT_GT(dmax, 1e-6) << table(plugin);
+  EXPECT_EQ(table(plugin), table(builtin));
   EXPECT_EQ(state(plugin), state(builtin));
 }
 #endif

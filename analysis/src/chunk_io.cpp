@@ -1,0 +1,257 @@
+#include "splitbottom/chunk_io.hpp"
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <istream>
+#include <stdexcept>
+
+namespace splitbottom {
+namespace {
+
+std::vector<std::string_view> split_words(std::string_view line)
+{
+  std::vector<std::string_view> words;
+  std::size_t pos = 0;
+  while (true) {
+    pos = line.find_first_not_of(" \t\r", pos);
+    if (pos == std::string_view::npos) break;
+    const auto end = line.find_first_of(" \t\r", pos);
+    words.push_back(line.substr(pos, end - pos));
+    if (end == std::string_view::npos) break;
+    pos = end;
+  }
+  return words;
+}
+
+// The start of a line, printable, for messages about lines that are not what they should be.
+std::string excerpt(std::string_view line)
+{
+  constexpr std::size_t kMax = 60;
+  std::string out;
+  for (char c : line.substr(0, kMax)) out += (c >= 32 && c < 127) ? c : '?';
+  if (line.size() > kMax) out += "...";
+  return out;
+}
+
+[[noreturn]] void fail(const std::string &source, std::size_t line, const std::string &problem)
+{
+  if (line == 0) throw std::runtime_error(fmt::format("{}: {}", source, problem));
+  throw std::runtime_error(fmt::format("{}:{}: {}", source, line, problem));
+}
+
+std::optional<std::int64_t> parse_integer(std::string_view word)
+{
+  const std::string text(word);
+  char *end = nullptr;
+  errno = 0;
+  const long long v = std::strtoll(text.c_str(), &end, 10);
+  if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE) return std::nullopt;
+  return static_cast<std::int64_t>(v);
+}
+
+// Finite doubles only; nullopt for anything else.
+std::optional<double> parse_real(std::string_view word)
+{
+  const std::string text(word);
+  char *end = nullptr;
+  errno = 0;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE || !std::isfinite(v))
+    return std::nullopt;
+  return v;
+}
+
+// Lines with their number and whether they ended with a newline: fix ave/chunk ends every line
+// with one, so a last line without it was cut off while being written.
+class LineReader {
+ public:
+  explicit LineReader(std::istream &in) : in_(in) {}
+  bool next()
+  {
+    if (!std::getline(in_, text_)) return false;
+    ++number_;
+    terminated_ = !in_.eof();
+    return true;
+  }
+  const std::string &text() const { return text_; }
+  std::size_t number() const { return number_; }
+  bool terminated() const { return terminated_; }
+  bool bad() const { return in_.bad(); }
+
+ private:
+  std::istream &in_;
+  std::string text_;
+  std::size_t number_ = 0;
+  bool terminated_ = true;
+};
+
+void read_header(LineReader &lines, ChunkFile &file)
+{
+  const auto &source = file.source;
+  const char *expected[] = {"the title line ('# Chunk-averaged data for fix ...')",
+                            "'# Timestep Number-of-chunks Total-count'",
+                            "the column names ('# Chunk [Coord1 ...] Ncount value ...')"};
+  for (std::size_t k = 0; k < 3; ++k) {
+    if (!lines.next()) {
+      if (lines.bad()) fail(source, lines.number(), "read error");
+      if (k == 0) fail(source, 0, "empty file: not fix ave/chunk output");
+      fail(source, lines.number(),
+           fmt::format("not fix ave/chunk output: the file ends before header line {}, {}", k + 1,
+                       expected[k]));
+    }
+    const std::string_view text = lines.text();
+    const auto words = split_words(text);
+    const bool comment = !words.empty() && words[0].front() == '#';
+    auto wrong = [&]() {
+      fail(source, lines.number(),
+           fmt::format("not fix ave/chunk output: header line {} should be {}, found '{}'", k + 1,
+                       expected[k], excerpt(text)));
+    };
+    if (!comment || !lines.terminated()) wrong();
+    // "#Chunk" and "# Chunk" both name the first column "Chunk".
+    std::vector<std::string_view> names(words.begin() + 1, words.end());
+    if (words[0].size() > 1) names.insert(names.begin(), words[0].substr(1));
+    if (k == 0) {
+      file.title = std::string(text.substr(text.find('#') + 1));
+      if (const auto first = file.title.find_first_not_of(' '); first != std::string::npos)
+        file.title.erase(0, first);
+    } else if (k == 1) {
+      if (names.size() != 3) wrong();
+    } else {
+      bool has_count = false;
+      for (auto n : names) has_count = has_count || n == "Ncount";
+      if (names.empty() || names[0] != "Chunk" || !has_count) wrong();
+      for (auto n : names) file.columns.emplace_back(n);
+    }
+  }
+}
+
+} // namespace
+
+std::optional<std::size_t> ChunkFile::find_column(std::string_view name) const
+{
+  for (std::size_t k = 0; k < columns.size(); ++k)
+    if (columns[k] == name) return k;
+  return std::nullopt;
+}
+
+std::size_t ChunkFile::column(std::string_view name) const
+{
+  if (const auto k = find_column(name)) return *k;
+  throw std::runtime_error(
+      fmt::format("{}: no column '{}' (the file has: {})", source, name, fmt::join(columns, " ")));
+}
+
+ChunkFile parse_chunk_file(std::istream &in, const std::string &source,
+                           const ChunkReadOptions &options)
+{
+  ChunkFile file;
+  file.source = source;
+  LineReader lines(in);
+  read_header(lines, file);
+  const std::size_t n_columns = file.columns.size();
+
+  // An incomplete last block: an error, or dropped and noted, as the options say.
+  auto incomplete = [&](std::size_t line, const std::string &reason) {
+    if (options.incomplete_last_block == IncompleteLastBlock::reject)
+      fail(source, line,
+           reason + " (incomplete last block: the run was cut short or is still writing)");
+    file.dropped_block = DroppedBlock{line, reason};
+  };
+
+  while (!file.dropped_block && lines.next()) {
+    const auto words = split_words(lines.text());
+    if (words.empty()) continue;
+    if (!lines.terminated()) {
+      incomplete(lines.number(), fmt::format("the file ends inside a block's first line '{}'",
+                                             excerpt(lines.text())));
+      break;
+    }
+    if (words.size() != 3)
+      fail(source, lines.number(),
+           fmt::format("expected a block's first line 'timestep n-chunks total-count', found {} "
+                       "fields '{}'{}",
+                       words.size(), excerpt(lines.text()),
+                       words.size() == n_columns ? " (more rows than the block announced?)" : ""));
+    const auto timestep = parse_integer(words[0]);
+    const auto n_chunks = parse_integer(words[1]);
+    const auto total = parse_real(words[2]);
+    if (!timestep || !n_chunks || *n_chunks < 0 || !total)
+      fail(source, lines.number(),
+           fmt::format("malformed block line '{}': expected an integer timestep, a chunk count "
+                       ">= 0 and a total count",
+                       excerpt(lines.text())));
+    if (!file.blocks.empty() && *timestep <= file.blocks.back().timestep)
+      fail(source, lines.number(),
+           fmt::format("timestep {} does not follow the previous block's {} (blocks must be in "
+                       "time order; was the file appended to by another run?)",
+                       *timestep, file.blocks.back().timestep));
+
+    ChunkBlock block;
+    block.timestep = *timestep;
+    block.n_chunks = static_cast<std::size_t>(*n_chunks);
+    block.total_count = *total;
+    block.line = lines.number();
+    block.n_columns = n_columns;
+    block.values.reserve(block.n_chunks * n_columns);
+    auto cut_short = [&](std::size_t rows) {
+      return fmt::format("block (timestep {}) announced {} chunks, the file ends after {}",
+                         block.timestep, block.n_chunks, rows);
+    };
+
+    std::size_t rows = 0;
+    while (rows < block.n_chunks) {
+      if (!lines.next()) {
+        if (lines.bad()) fail(source, lines.number(), "read error");
+        incomplete(block.line, cut_short(rows));
+        break;
+      }
+      const auto fields = split_words(lines.text());
+      if (fields.empty()) continue;
+      if (!lines.terminated()) { // a row cut off while being written
+        incomplete(block.line, cut_short(rows));
+        break;
+      }
+      if (fields.size() != n_columns) {
+        if (fields.size() == 3)
+          fail(source, lines.number(),
+               fmt::format("block at line {} (timestep {}) announced {} chunks, but a new block "
+                           "starts after {} rows",
+                           block.line, block.timestep, block.n_chunks, rows));
+        fail(source, lines.number(),
+             fmt::format("expected {} fields ({}), found {}", n_columns,
+                         fmt::join(file.columns, " "), fields.size()));
+      }
+      for (std::size_t c = 0; c < n_columns; ++c) {
+        const auto v = parse_real(fields[c]);
+        if (!v)
+          fail(source, lines.number(),
+               fmt::format("non-numeric or non-finite value '{}' in column '{}'",
+                           excerpt(fields[c]), file.columns[c]));
+        block.values.push_back(*v);
+      }
+      const double id = block.values[rows * n_columns];
+      if (id != static_cast<double>(rows + 1))
+        fail(source, lines.number(),
+             fmt::format("chunk id {} out of sequence: expected {}", fields[0], rows + 1));
+      ++rows;
+    }
+    if (!file.dropped_block) file.blocks.push_back(std::move(block));
+  }
+  if (lines.bad()) fail(source, lines.number(), "read error");
+  return file;
+}
+
+ChunkFile read_chunk_file(const std::filesystem::path &path, const ChunkReadOptions &options)
+{
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(fmt::format("{}: cannot open chunk file", path.string()));
+  return parse_chunk_file(in, path.string(), options);
+}
+
+} // namespace splitbottom

@@ -1,0 +1,174 @@
+// The tiny split-bottom scene end to end (inputs/run-scene --scene tiny, 2 ranks, about a minute),
+// and the decks' checks of bad knobs.
+#include "lmp_process.hpp"
+
+#include <splitbottom/axisymmetric_fields.hpp>
+#include <splitbottom/chunk_io.hpp>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <regex>
+
+using namespace splitbottom::test;
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string decks = SPLITBOTTOM_SOURCE_DIR "/inputs/split-bottom";
+
+double number_after(const std::string &text, const std::string &key)
+{
+  std::smatch m;
+  if (!std::regex_search(text, m, std::regex(key + " *=? *([-+0-9.eE]+)"))) return NAN;
+  return std::stod(m[1]);
+}
+
+struct Grain {
+  int type;
+  double x, y, z;
+};
+
+// id -> grain, from a particles dump (columns id type radius mass x y z ...)
+std::map<int, Grain> grains(const fs::path &dump)
+{
+  std::map<int, Grain> out;
+  for (const auto &row : last_dump_frame(dump))
+    out[static_cast<int>(row[0])] = {static_cast<int>(row[1]), row[4], row[5], row[6]};
+  return out;
+}
+
+// the output of the ctest fixture tiny_scene_run (run-tiny-scene.sh)
+class TinyScene : public ::testing::Test {
+ protected:
+  void SetUp() override
+  {
+    if (!fs::exists(run() / "scene.env"))
+      FAIL() << "no tiny scene output in " << run() << ": run the fixture tiny_scene_run first";
+  }
+  static fs::path run() { return fs::path(SPLITBOTTOM_TINY_SCENE_DIR) / "tiny" / "kc0"; }
+  static std::string screen()
+  {
+    std::ifstream in(run() / "screen.txt");
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  }
+};
+
+} // namespace
+
+TEST_F(TinyScene, RunsToTheEndWithoutLosingGrains)
+{
+  const std::string log = screen();
+  EXPECT_EQ(log.find("Lost atoms"), std::string::npos);
+  EXPECT_NE(log.find("Total wall time"), std::string::npos);
+  EXPECT_TRUE(fs::exists(run() / "shear.restart"));
+}
+
+TEST_F(TinyScene, GlueAndMobileGrainsBehave)
+{
+  const std::string log = screen();
+  const double rot = number_after(log, "rot"), dt = number_after(log, "dt");
+  const double nsteps = number_after(log, "steps for");
+  ASSERT_TRUE(std::isfinite(rot) && std::isfinite(dt));
+  (void)nsteps;
+
+  // the first and the last snapshot
+  std::vector<fs::path> dumps;
+  for (const auto &e : fs::directory_iterator(run()))
+    if (e.path().filename().string().rfind("particles.", 0) == 0) dumps.push_back(e.path());
+  ASSERT_GE(dumps.size(), 2u);
+  auto step_of = [](const fs::path &p) {
+    return std::stol(p.stem().extension().string().substr(1));
+  };
+  std::sort(dumps.begin(), dumps.end(), [&](auto &a, auto &b) { return step_of(a) < step_of(b); });
+  const auto first = grains(dumps.front()), last = grains(dumps.back());
+  const double t = step_of(dumps.back()) * dt;
+  ASSERT_GT(t, 0.0);
+
+  const double c = std::cos(rot * t), s = std::sin(rot * t);
+  int mobile0 = 0, mobile1 = 0, rotating = 0, resting = 0;
+  for (const auto &[id, g] : first) mobile0 += g.type == 1;
+  for (const auto &[id, g] : last) {
+    mobile1 += g.type == 1;
+    const Grain &g0 = first.at(id);
+    EXPECT_EQ(g.type, g0.type) << "grain " << id << " changed type";
+    if (g.type == 2) { // at rest: exactly where it was
+      resting++;
+      EXPECT_EQ(g.x, g0.x);
+      EXPECT_EQ(g.y, g0.y);
+      EXPECT_EQ(g.z, g0.z);
+    } else if (g.type == 3) { // rigid rotation about z by rot * t
+      rotating++;
+      EXPECT_NEAR(g.x, c * g0.x - s * g0.y, 1e-9) << "grain " << id;
+      EXPECT_NEAR(g.y, s * g0.x + c * g0.y, 1e-9) << "grain " << id;
+      EXPECT_NEAR(g.z, g0.z, 1e-12) << "grain " << id;
+    }
+  }
+  EXPECT_EQ(first.size(), last.size());
+  EXPECT_EQ(mobile0, mobile1);
+  EXPECT_GT(mobile1, 1000);
+  EXPECT_GT(resting, 100);
+  EXPECT_GT(rotating, 100);
+}
+
+TEST_F(TinyScene, SurfaceSpinsUpAcrossTheSplit)
+{
+  const std::string log = screen();
+  const double rot = number_after(log, "rot"), dt = number_after(log, "dt");
+  const double scale = 0.25, Ri = 0.0147 * scale, Rs = 0.085 * scale, Ro = 0.11 * scale;
+
+  const auto chunks = splitbottom::read_chunk_file(run() / "omega_rz.txt");
+  splitbottom::FieldOptions options;
+  options.rotation_rate_rad_per_s = rot;
+  options.timestep_s = dt;
+  options.skip_time_s = 0.1 / rot; // the profile forms within 0.1 rad
+  const auto fields = splitbottom::average_fields(chunks, options);
+  ASSERT_TRUE(fields.filling_height.ok()) << fields.filling_height.reason;
+  const double H = fields.filling_height.H_m;
+  EXPECT_GT(H, 0.8 * 0.0365 * scale);
+  EXPECT_LT(H, 1.2 * 0.0365 * scale);
+
+  // surface rows: the two occupied bins below H, averaged over a band of radii at each end
+  double inner = 0, outer = 0, mid_lo = 0, mid_hi = 0;
+  int n_inner = 0, n_outer = 0, n_lo = 0, n_hi = 0;
+  for (const auto &b : fields.bins) {
+    if (b.z_m > H || b.z_m < H - 3.0 * 0.0011) continue;
+    if (b.r_m < Ri + 0.003) inner += b.omega, n_inner++;
+    if (b.r_m > Ro - 0.003) outer += b.omega, n_outer++;
+    if (b.r_m > Ri + 0.003 && b.r_m < 0.5 * (Ri + Rs)) mid_lo += b.omega, n_lo++;
+    if (b.r_m > Rs && b.r_m < Ro - 0.003) mid_hi += b.omega, n_hi++;
+  }
+  ASSERT_GT(n_inner * n_outer * n_lo * n_hi, 0);
+  inner /= n_inner, outer /= n_outer, mid_lo /= n_lo, mid_hi /= n_hi;
+  EXPECT_LT(inner, 0.2) << "omega/rot near the inner wall";
+  EXPECT_GT(outer, 0.8) << "omega/rot near the outer wall";
+  // the step lies between Ri and Rs: low on the inner half, high beyond the split
+  EXPECT_LT(mid_lo, 0.5);
+  EXPECT_GT(mid_hi, 0.5);
+}
+
+TEST(SceneDecks, BadKnobsStopBeforeRunning)
+{
+  const std::string args = "-var deckdir " + decks + " -var plugin none";
+  auto fill = [&](const std::string &name, const std::string &knobs) {
+    return run_lmp(name, "include " + decks + "/in.fill\n", 1,
+                   "LAMMPS_PLUGIN_PATH=" SPLITBOTTOM_PLUGIN_DIR, args + " " + knobs);
+  };
+  auto neg = fill("bad-kc", "-var kc -5");
+  EXPECT_NE(neg.exit_code, 0);
+  EXPECT_TRUE(neg.contains("kc = -5 must be >= 0")) << neg.output;
+  auto small = fill("bad-scale", "-var scale 0.05");
+  EXPECT_NE(small.exit_code, 0);
+  EXPECT_TRUE(small.contains("scale = 0.05 leaves Ro - Ri")) << small.output;
+  auto deep = fill("bad-depth", "-var H0 0.05");
+  EXPECT_NE(deep.exit_code, 0);
+  EXPECT_TRUE(deep.contains("H/Rs = ")) << deep.output;
+  EXPECT_TRUE(deep.contains("deep_ok 1")) << deep.output;
+  // nothing was created: the checks come before the box
+  for (auto *run : {&neg, &small, &deep}) {
+    EXPECT_EQ(run->output.find("Created orthogonal box"), std::string::npos);
+    EXPECT_FALSE(fs::exists(run->dir / "packing.restart"));
+  }
+}
