@@ -113,3 +113,19 @@ print "STATE $(x[2]:%.15e) $(vx[2]:%.15e) $(y[2]:%.15e) $(c_s:%.15e)"
   EXPECT_EQ(state(plugin), state(builtin));
 }
 #endif
+
+TEST(PluginLoading, TooLargeTimeStepIsReported)
+{
+  // t_c = pi / sqrt(kp / m_eff) for two 2.2 mm grains of 2000 kg/m^3: about 0.7 ms
+  auto with_dt = [](const std::string &dt) {
+    std::string deck = "plugin load " SPLITBOTTOM_PLUGIN_PATH "\n" + deck_body;
+    return deck.replace(deck.find("run 0"), 5, "timestep " + dt + "\nrun 0");
+  };
+  auto fine = run_lmp("dt-fine", with_dt("1e-5"));
+  ASSERT_EQ(fine.exit_code, 0) << fine.output;
+  EXPECT_TRUE(fine.contains("dt = t_c/7")) << fine.output;
+  EXPECT_FALSE(fine.contains("WARNING: Luding contact")) << fine.output;
+  auto coarse = run_lmp("dt-coarse", with_dt("2e-4"));
+  ASSERT_EQ(coarse.exit_code, 0) << coarse.output;
+  EXPECT_TRUE(coarse.contains("WARNING: Luding contact: time step 0.0002 is")) << coarse.output;
+}
