@@ -1,8 +1,10 @@
 # Post-run analysis: time-averaged fields and the filling height from fix ave/chunk output, erf
 # fits of the angular-velocity profile per height, Unger's law for the band centre Rc(z) and Ries'
-# law for the band width W(z), plus the `sbtool` command-line front end.
+# law for the band width W(z), the run's snapshots (LAMMPS text dumps and their HDF5 form), plus
+# the `sbtool` command-line front end.
 
 find_package(GSL REQUIRED)
+find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(fmt CONFIG REQUIRED)
 find_package(nlohmann_json 3 CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
@@ -12,6 +14,7 @@ add_library(splitbottom_analysis STATIC
   src/axisymmetric_fields.cpp
   src/band_report.cpp
   src/chunk_io.cpp
+  src/dump_io.cpp
   src/erf_profile_fit.cpp
   src/fields_report.cpp
   src/filling_height.cpp
@@ -20,6 +23,9 @@ add_library(splitbottom_analysis STATIC
   src/profile.cpp
   src/profile_io.cpp
   src/ries_fit.cpp
+  src/run_info.cpp
+  src/run_snapshots.cpp
+  src/snapshot_h5.cpp
   src/synthetic_profile.cpp
   src/unger_fit.cpp
 )
@@ -28,14 +34,22 @@ target_include_directories(splitbottom_analysis
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_features(splitbottom_analysis PUBLIC cxx_std_17)
-# GSL, fmt and JSON stay out of the public headers, so consumers only need them at link time.
+# GSL, HDF5, fmt and JSON stay out of the public headers, so consumers only need them at link time.
 target_link_libraries(splitbottom_analysis PRIVATE GSL::gsl fmt::fmt nlohmann_json::nlohmann_json)
+if(TARGET HDF5::HDF5)
+  target_link_libraries(splitbottom_analysis PRIVATE HDF5::HDF5)
+else()
+  target_include_directories(splitbottom_analysis SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})
+  target_compile_definitions(splitbottom_analysis PRIVATE ${HDF5_DEFINITIONS})
+  target_link_libraries(splitbottom_analysis PRIVATE ${HDF5_C_LIBRARIES})
+endif()
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(splitbottom_analysis PRIVATE -Wall -Wextra -Wpedantic -Wshadow)
 endif()
 
 add_executable(sbtool
   tool/main.cpp
+  tool/convert_command.cpp
   tool/fields_command.cpp
   tool/fit_command.cpp
   tool/plot_command.cpp

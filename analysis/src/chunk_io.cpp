@@ -1,11 +1,10 @@
 #include "splitbottom/chunk_io.hpp"
 
+#include "text_input.hpp"
+
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
-#include <cerrno>
-#include <cmath>
-#include <cstdlib>
 #include <fstream>
 #include <istream>
 #include <stdexcept>
@@ -13,82 +12,12 @@
 namespace splitbottom {
 namespace {
 
-std::vector<std::string_view> split_words(std::string_view line)
-{
-  std::vector<std::string_view> words;
-  std::size_t pos = 0;
-  while (true) {
-    pos = line.find_first_not_of(" \t\r", pos);
-    if (pos == std::string_view::npos) break;
-    const auto end = line.find_first_of(" \t\r", pos);
-    words.push_back(line.substr(pos, end - pos));
-    if (end == std::string_view::npos) break;
-    pos = end;
-  }
-  return words;
-}
-
-// The start of a line, printable, for messages about lines that are not what they should be.
-std::string excerpt(std::string_view line)
-{
-  constexpr std::size_t kMax = 60;
-  std::string out;
-  for (char c : line.substr(0, kMax)) out += (c >= 32 && c < 127) ? c : '?';
-  if (line.size() > kMax) out += "...";
-  return out;
-}
-
-[[noreturn]] void fail(const std::string &source, std::size_t line, const std::string &problem)
-{
-  if (line == 0) throw std::runtime_error(fmt::format("{}: {}", source, problem));
-  throw std::runtime_error(fmt::format("{}:{}: {}", source, line, problem));
-}
-
-std::optional<std::int64_t> parse_integer(std::string_view word)
-{
-  const std::string text(word);
-  char *end = nullptr;
-  errno = 0;
-  const long long v = std::strtoll(text.c_str(), &end, 10);
-  if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE) return std::nullopt;
-  return static_cast<std::int64_t>(v);
-}
-
-// Finite doubles only; nullopt for anything else.
-std::optional<double> parse_real(std::string_view word)
-{
-  const std::string text(word);
-  char *end = nullptr;
-  errno = 0;
-  const double v = std::strtod(text.c_str(), &end);
-  if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE || !std::isfinite(v))
-    return std::nullopt;
-  return v;
-}
-
-// Lines with their number and whether they ended with a newline: fix ave/chunk ends every line
-// with one, so a last line without it was cut off while being written.
-class LineReader {
- public:
-  explicit LineReader(std::istream &in) : in_(in) {}
-  bool next()
-  {
-    if (!std::getline(in_, text_)) return false;
-    ++number_;
-    terminated_ = !in_.eof();
-    return true;
-  }
-  const std::string &text() const { return text_; }
-  std::size_t number() const { return number_; }
-  bool terminated() const { return terminated_; }
-  bool bad() const { return in_.bad(); }
-
- private:
-  std::istream &in_;
-  std::string text_;
-  std::size_t number_ = 0;
-  bool terminated_ = true;
-};
+using detail::excerpt;
+using detail::fail;
+using detail::LineReader;
+using detail::parse_integer;
+using detail::parse_real;
+using detail::split_words;
 
 void read_header(LineReader &lines, ChunkFile &file)
 {

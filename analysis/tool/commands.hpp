@@ -33,10 +33,14 @@ int run_fit(const FitArgs &args);
 
 struct FieldsArgs {
   std::string chunks;
-  double rot_rad_per_s = 0.0;
-  double timestep_s = 0.0; // 0: not given
+  std::string run;            // a run folder: omega_rz.txt, rot and dt from it instead
+  double rot_rad_per_s = 0.0; // 0: not given
+  double timestep_s = 0.0;    // 0: not given
   std::size_t skip_blocks = 0;
   double skip_time_s = 0.0;
+  double skip_angle_rad = -1.0; // < 0: not given (with --run: 0.1 unless another skip is given)
+  bool skip_blocks_given = false;
+  bool skip_time_given = false;
   std::size_t min_blocks = 3;
   double min_sigma = 1e-6;
   std::string r_column = "Coord1";
@@ -47,6 +51,15 @@ struct FieldsArgs {
 };
 CLI::App *add_fields_command(CLI::App &app, FieldsArgs &args);
 int run_fields(const FieldsArgs &args);
+
+struct ConvertArgs {
+  std::string run;
+  std::string out;
+  int deflate_level = 4;
+  bool quiet = false;
+};
+CLI::App *add_convert_command(CLI::App &app, ConvertArgs &args);
+int run_convert(const ConvertArgs &args);
 
 struct SynthArgs {
   std::string out;

@@ -3,34 +3,66 @@
 #include "splitbottom/axisymmetric_fields.hpp"
 #include "splitbottom/chunk_io.hpp"
 #include "splitbottom/fields_report.hpp"
+#include "splitbottom/run_info.hpp"
 
 #include <fmt/format.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <stdexcept>
 
 namespace sbtool {
+namespace {
+
+// With --run and no other skip: the start-up transient of the shear.
+constexpr double kDefaultSkipAngle_rad = 0.1;
+// Block boundaries fall a few steps short of the nominal angles (the deck rounds each block to
+// whole multiples of nevery steps), so a block that starts within 1% of the skip angle before it
+// counts as starting at it.
+constexpr double kSkipAngleSlack = 0.01;
+
+} // namespace
 
 CLI::App *add_fields_command(CLI::App &app, FieldsArgs &args)
 {
   auto *cmd = app.add_subcommand(
       "fields", "Time-average a fix ave/chunk file (bin/cylinder) into the profile CSV that `fit` "
                 "reads, and find the filling height H from the density profile");
-  cmd->add_option("--chunks", args.chunks, "fix ave/chunk output, e.g. omega_rz.txt")->required();
-  cmd->add_option("--rot", args.rot_rad_per_s, "Rotation rate of the outer part [rad/s]")
-      ->required()
-      ->check(CLI::PositiveNumber);
-  auto *timestep = cmd->add_option("--timestep", args.timestep_s,
-                                   "MD time step [s], to convert timesteps to times")
-                       ->check(CLI::PositiveNumber);
+  auto *chunks = cmd->add_option("--chunks", args.chunks,
+                                 "fix ave/chunk output, e.g. omega_rz.txt (with --rot)");
+  auto *run = cmd->add_option("--run", args.run,
+                              "Run folder of the shear deck instead: its omega_rz.txt, and rot "
+                              "and dt from its SHEAR line (screen.txt or log.lammps)")
+                  ->check(CLI::ExistingDirectory)
+                  ->excludes(chunks);
+  cmd->add_option("--rot", args.rot_rad_per_s,
+                  "Rotation rate of the outer part [rad/s] (needed with --chunks)")
+      ->check(CLI::PositiveNumber)
+      ->excludes(run);
+  cmd->add_option("--timestep", args.timestep_s, "MD time step [s], to convert timesteps to times")
+      ->check(CLI::PositiveNumber)
+      ->excludes(run);
   auto *skip_time = cmd->add_option("--skip-time", args.skip_time_s,
-                                    "Leave out blocks whose averaging starts before this time [s]")
-                        ->check(CLI::NonNegativeNumber)
-                        ->needs(timestep);
-  cmd->add_option("--skip-blocks", args.skip_blocks, "Leave out the first N blocks")
-      ->excludes(skip_time);
+                                    "Leave out blocks whose averaging starts before this time [s] "
+                                    "(needs --timestep or --run)")
+                        ->check(CLI::NonNegativeNumber);
+  auto *skip_blocks =
+      cmd->add_option("--skip-blocks", args.skip_blocks, "Leave out the first N blocks")
+          ->excludes(skip_time);
+  cmd->add_option("--skip-angle", args.skip_angle_rad,
+                  "Leave out blocks whose averaging starts before the outer part has turned this "
+                  "far [rad] (needs --timestep or --run; with --run the default is 0.1 unless "
+                  "--skip-time or --skip-blocks is given)")
+      ->check(CLI::NonNegativeNumber)
+      ->excludes(skip_time)
+      ->excludes(skip_blocks);
+  cmd->callback([&args, skip_time, skip_blocks]() {
+    args.skip_time_given = skip_time->count() > 0;
+    args.skip_blocks_given = skip_blocks->count() > 0;
+  });
   cmd->add_option("--min-blocks", args.min_blocks,
                   "Leave out bins occupied in fewer of the blocks used")
       ->capture_default_str()
@@ -53,15 +85,37 @@ CLI::App *add_fields_command(CLI::App &app, FieldsArgs &args)
 
 int run_fields(const FieldsArgs &args)
 {
+  // Where the chunk file, the rotation rate and the time step come from.
+  std::string chunks = args.chunks;
+  double rot = args.rot_rad_per_s, timestep = args.timestep_s;
+  std::optional<splitbottom::ShearLine> shear;
+  if (!args.run.empty()) {
+    shear = splitbottom::read_shear_line(args.run);
+    chunks = (std::filesystem::path(args.run) / "omega_rz.txt").string();
+    rot = shear->rotation_rate_rad_per_s;
+    timestep = shear->timestep_s;
+  } else if (chunks.empty()) {
+    throw std::runtime_error("give --chunks FILE --rot RATE, or --run DIR");
+  } else if (rot <= 0.0) {
+    throw std::runtime_error("--chunks needs --rot (the rotation rate, rad/s)");
+  }
+  double skip_angle = args.skip_angle_rad;
+  if (skip_angle < 0.0 && !args.run.empty() && !args.skip_time_given && !args.skip_blocks_given)
+    skip_angle = kDefaultSkipAngle_rad;
+  if ((args.skip_time_given || skip_angle >= 0.0) && timestep <= 0.0)
+    throw std::runtime_error(fmt::format("{} needs --timestep (or --run)",
+                                         args.skip_time_given ? "--skip-time" : "--skip-angle"));
+
   splitbottom::ChunkReadOptions read;
   read.incomplete_last_block = args.allow_incomplete ? splitbottom::IncompleteLastBlock::drop
                                                      : splitbottom::IncompleteLastBlock::reject;
-  const auto file = splitbottom::read_chunk_file(args.chunks, read);
+  const auto file = splitbottom::read_chunk_file(chunks, read);
 
   splitbottom::FieldOptions options;
-  options.rotation_rate_rad_per_s = args.rot_rad_per_s;
-  options.timestep_s = args.timestep_s;
-  options.skip_time_s = args.skip_time_s;
+  options.rotation_rate_rad_per_s = rot;
+  options.timestep_s = timestep;
+  options.skip_time_s =
+      skip_angle >= 0.0 ? (1.0 - kSkipAngleSlack) * skip_angle / rot : args.skip_time_s;
   options.skip_blocks = args.skip_blocks;
   options.min_blocks = args.min_blocks;
   options.columns.r = args.r_column;
@@ -80,6 +134,13 @@ int run_fields(const FieldsArgs &args)
 
   // With the profile on standard output the summary goes to standard error.
   std::FILE *report = args.out == "-" ? stderr : stdout;
+  if (shear)
+    fmt::print(report, "run {}: rot = {} rad/s, dt = {} s ({})\n", args.run,
+               shear->rotation_rate_rad_per_s, shear->timestep_s, shear->source);
+  if (skip_angle >= 0.0)
+    fmt::print(report,
+               "skipping the first {} rad of rotation (blocks starting before t = {:.4g} s)\n",
+               skip_angle, options.skip_time_s);
   if (fields.dropped_block)
     fmt::print(stderr, "sbtool fields: warning: {}:{}: {}; block dropped\n", fields.source,
                fields.dropped_block->line, fields.dropped_block->reason);

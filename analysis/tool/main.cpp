@@ -9,17 +9,19 @@
 
 int main(int argc, char **argv)
 {
-  CLI::App app{"sbtool: shear-band analysis of split-bottom cell profiles\n\n"
+  CLI::App app{"sbtool: shear-band analysis of split-bottom cell runs\n\n"
                "Exit codes: 0 success, 1 a fit failed or H was not found (reported), 2 bad usage, "
-               "unreadable input or a missing external tool.",
+               "unreadable or malformed input, or a missing external tool.",
                "sbtool"};
   app.require_subcommand(1);
   app.fallthrough(false);
 
+  sbtool::ConvertArgs convert_args;
   sbtool::FieldsArgs fields_args;
   sbtool::FitArgs fit_args;
   sbtool::SynthArgs synth_args;
   sbtool::PlotArgs plot_args;
+  auto *convert = sbtool::add_convert_command(app, convert_args);
   auto *fields = sbtool::add_fields_command(app, fields_args);
   auto *fit = sbtool::add_fit_command(app, fit_args);
   auto *synth = sbtool::add_synth_command(app, synth_args);
@@ -34,6 +36,7 @@ int main(int argc, char **argv)
   }
 
   try {
+    if (*convert) return sbtool::run_convert(convert_args);
     if (*fields) return sbtool::run_fields(fields_args);
     if (*fit) return sbtool::run_fit(fit_args);
     if (*synth) return sbtool::run_synth(synth_args);

@@ -4,19 +4,27 @@ add_executable(splitbottom_analysis_tests
   axisymmetric_fields_test.cpp
   band_analysis_test.cpp
   chunk_io_test.cpp
+  dump_io_test.cpp
   erf_profile_fit_test.cpp
   filling_height_test.cpp
   profile_io_test.cpp
   ries_fit_test.cpp
+  run_info_test.cpp
+  snapshot_h5_test.cpp
   unger_fit_test.cpp
 )
 target_link_libraries(splitbottom_analysis_tests
   PRIVATE splitbottom_analysis GTest::gtest_main nlohmann_json::nlohmann_json)
+# run_info_test checks the cell constants against the deck's parameters.lmp
+target_compile_definitions(splitbottom_analysis_tests PRIVATE
+  SPLITBOTTOM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(splitbottom_analysis_tests)
 
 # Drives the built binary as a user would; the path comes from the build system, not from PATH.
-add_executable(sbtool_cli_tests sbtool_cli_test.cpp)
-target_link_libraries(sbtool_cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
+# The library only reads back what the binary wrote.
+add_executable(sbtool_cli_tests sbtool_cli_test.cpp sbtool_convert_test.cpp)
+target_link_libraries(sbtool_cli_tests
+  PRIVATE splitbottom_analysis GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(sbtool_cli_tests PRIVATE
   SBTOOL_PATH="$<TARGET_FILE:sbtool>"
   SBTOOL_TEST_WORKDIR="${CMAKE_CURRENT_BINARY_DIR}/sbtool_cli_work")

@@ -1,6 +1,8 @@
 // Runs the built sbtool binary (path from the build system) the way a user or script would.
 
 #include "chunk_file_support.hpp"
+#include "dump_file_support.hpp"
+#include "sbtool_cli_support.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -14,7 +16,6 @@
 #include <map>
 #include <sstream>
 #include <string>
-#include <sys/wait.h>
 #include <utility>
 #include <vector>
 
@@ -22,38 +23,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct RunResult {
-  int exit_code = -1;
-  std::string output; // stdout and stderr together
-};
-
-RunResult run(const std::string &args)
-{
-  const std::string command = std::string("'") + SBTOOL_PATH + "' " + args + " 2>&1";
-  RunResult r;
-  FILE *pipe = popen(command.c_str(), "r");
-  if (!pipe) return r;
-  std::array<char, 4096> buf{};
-  while (fgets(buf.data(), static_cast<int>(buf.size()), pipe)) r.output += buf.data();
-  const int status = pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
-
-class SbtoolCli : public ::testing::Test {
- protected:
-  void SetUp() override
-  {
-    // One directory per test, so ctest can run the tests in parallel.
-    const auto *info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::path(SBTOOL_TEST_WORKDIR) / info->name();
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  std::string path(const std::string &name) const { return (dir_ / name).string(); }
-
-  fs::path dir_;
-};
+using sbtool_test::run;
+using sbtool_test::SbtoolCli;
 
 constexpr const char *kGeometry = "--H 0.0365 --Rs 0.085";
 
@@ -280,6 +251,76 @@ TEST_F(SbtoolCli, FieldsSkipsByTime)
   r = run(base + " --timestep 1e-4 --skip-time 9");
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("all 5 blocks skipped"), std::string::npos) << r.output;
+}
+
+// A run folder: omega_rz.txt and the SHEAR line (rot 0.5 rad/s, dt 1e-4 s). Block k averages
+// steps 1000 k to 1000 (k + 1), i.e. starts at 0.05 k rad.
+TEST_F(SbtoolCli, FieldsReadsARunFolder)
+{
+  const auto synth = path("synth.csv");
+  ASSERT_EQ(run("synth --nr 12 --nz 6 --out '" + synth + "'").exit_code, 0);
+  const auto folder = dir_ / "kc0";
+  fs::create_directories(folder);
+  write_file((folder / "omega_rz.txt").string(), chunks_from_synth(read_synth_csv(synth), 6));
+  splitbottom::test::write_text(folder / "screen.txt",
+                                "LAMMPS (4 Feb 2025)\n" +
+                                    splitbottom::test::shear_line(0, 0.5, 1e-4, 6000, "0.3"));
+  const std::string base = "fields --run '" + folder.string() + "' --out '" + path("p.csv") + "'";
+
+  // the default skips the first 0.1 rad: blocks 0 and 1
+  auto r = run(base + " --json '" + path("f.json") + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("rot = 0.5 rad/s, dt = 0.0001 s"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("screen.txt:2"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("skipping the first 0.1 rad of rotation"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("blocks used: 4 (skipped 2), steps 3000-6000 (t = 0.3-0.6 s)"),
+            std::string::npos)
+      << r.output;
+  std::ifstream in(path("f.json"));
+  const auto j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["timestep_s"].get<double>(), 1e-4);
+  EXPECT_EQ(j["rotation_rate_rad_per_s"].get<double>(), 0.5);
+
+  r = run(base + " --skip-angle 0.25"); // blocks 5 on
+  EXPECT_NE(r.output.find("blocks used: 1 (skipped 5)"), std::string::npos) << r.output;
+  r = run(base + " --skip-angle 0");
+  EXPECT_NE(r.output.find("blocks used: 6 (skipped 0)"), std::string::npos) << r.output;
+  r = run(base + " --skip-blocks 1"); // instead of the default angle
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("blocks used: 5 (skipped 1)"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("skipping the first"), std::string::npos) << r.output;
+
+  // --skip-angle works with --chunks too, given the time step
+  const std::string chunks = "fields --chunks '" + (folder / "omega_rz.txt").string() +
+                             "' --rot 0.5 --out '" + path("p.csv") + "'";
+  r = run(chunks + " --timestep 1e-4 --skip-angle 0.1");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("blocks used: 4 (skipped 2)"), std::string::npos) << r.output;
+  r = run(chunks + " --skip-angle 0.1");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("--skip-angle needs --timestep"), std::string::npos) << r.output;
+
+  // what --run replaces cannot be given with it
+  EXPECT_EQ(run(base + " --rot 0.5").exit_code, 2);
+  EXPECT_EQ(run(base + " --timestep 1e-4").exit_code, 2);
+  EXPECT_EQ(run(base + " --chunks x.txt").exit_code, 2);
+  EXPECT_EQ(run(base + " --skip-angle 0.1 --skip-time 1").exit_code, 2);
+  EXPECT_EQ(run("fields --run '" + path("nowhere") + "' --out x.csv").exit_code, 2);
+  r = run("fields --out '" + path("p.csv") + "'");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("--chunks FILE --rot RATE, or --run DIR"), std::string::npos);
+
+  fs::remove(folder / "screen.txt");
+  r = run(base);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("no SHEAR line"), std::string::npos) << r.output;
+  splitbottom::test::write_text(folder / "log.lammps",
+                                splitbottom::test::shear_line(0, 0.5, 1e-4, 6000, "0.3"));
+  EXPECT_EQ(run(base).exit_code, 0); // log.lammps does as well
+  fs::remove(folder / "omega_rz.txt");
+  r = run(base);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("omega_rz.txt: cannot open"), std::string::npos) << r.output;
 }
 
 TEST_F(SbtoolCli, FieldsRejectsBadInput)

@@ -1,0 +1,111 @@
+#pragma once
+
+// What a run folder of the split-bottom shear deck says about its run:
+//
+// - `screen.txt` (or `log.lammps`): the deck prints one line
+//     SHEAR: kc = 0 N/m, rot = 0.251327412287184 rad/s (x4), dt = 1.54421678173572e-05 s
+//     (t_c/25), 64416 steps for 0.25 rad, I ~ 0.0245
+//   with the rotation rate (already multiplied by the speed-up), the time step and the length of
+//   the run;
+// - `scene.env` (written by inputs/run-scene): key=value lines, scene, kc, np, scale, speedup,
+//   angle, profile_every, snapshot_every, any --var given, packing and the costs.
+//
+// The cell is the paper's times `scale` (inputs/split-bottom/parameters.lmp).
+
+#include <cstdint>
+#include <filesystem>
+#include <iosfwd>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+namespace splitbottom {
+
+// The paper's cell at scale 1 (parameters.lmp: Ri, Rs, Ro and H0).
+inline constexpr double kPaperInnerRadius_m = 0.0147;
+inline constexpr double kPaperSplitRadius_m = 0.085;
+inline constexpr double kPaperOuterRadius_m = 0.11;
+inline constexpr double kPaperFillingHeight_m = 0.0365;
+
+struct CellGeometry {
+  double inner_radius_m = 0.0;           // Ri, the inner cylinder
+  double split_radius_m = 0.0;           // Rs, where the bottom splits
+  double outer_radius_m = 0.0;           // Ro, the outer cylinder
+  double nominal_filling_height_m = 0.0; // H the deck fills to (the measured H comes from the
+                                         // density profile, see filling_height.hpp)
+};
+
+bool operator==(const CellGeometry &a, const CellGeometry &b);
+inline bool operator!=(const CellGeometry &a, const CellGeometry &b)
+{
+  return !(a == b);
+}
+
+// The paper's cell times `scale` (> 0); H0_m is the deck's H0 (its filling height at scale 1).
+// Throws std::invalid_argument for scale or H0_m <= 0.
+CellGeometry scaled_cell(double scale, double H0_m = kPaperFillingHeight_m);
+
+// The deck's SHEAR line.
+struct ShearLine {
+  std::string source; // "<file>:<line>"
+  std::string text;   // the line as printed
+  double kc_N_per_m = 0.0;
+  double rotation_rate_rad_per_s = 0.0; // rot, speed-up included
+  std::optional<double> speedup;        // the "(x4)", when printed
+  double timestep_s = 0.0;
+  std::int64_t steps = 0;
+  double angle_rad = 0.0;
+};
+
+// Throws std::runtime_error("<source>: ...") naming the item that is missing or malformed
+// (rot and dt must be > 0, kc >= 0), or when steps * rot * dt is not the angle to within a step.
+ShearLine parse_shear_line(std::string_view line, const std::string &source);
+// The first line starting with "SHEAR:" of <folder>/screen.txt, or of <folder>/log.lammps when
+// there is no screen.txt. Throws std::runtime_error naming the files looked at when there is no
+// such line, or when a later SHEAR line says something else (two runs in one folder).
+ShearLine read_shear_line(const std::filesystem::path &run_folder);
+
+// key=value lines; blank lines and lines starting with '#' are skipped.
+struct SceneEnv {
+  std::string source;
+  std::vector<std::pair<std::string, std::string>> entries; // in file order
+
+  std::optional<std::string> find(std::string_view key) const;
+};
+
+// Throws std::runtime_error("<source>:<line>: ...") for a missing file, a line without '=', an
+// empty key, or a key given twice.
+SceneEnv read_scene_env(const std::filesystem::path &path);
+SceneEnv parse_scene_env(std::istream &in, const std::string &source_name);
+
+struct RunInfo {
+  std::string folder; // the run folder, as given
+  std::string scene;  // scene.env `scene` ("" if absent)
+  double kc_N_per_m = 0.0;
+  double scale = 1.0;
+  double speedup = 1.0;
+  double rotation_rate_rad_per_s = 0.0;
+  double timestep_s = 0.0;
+  std::int64_t steps = 0;
+  double angle_rad = 0.0; // of the whole run
+  CellGeometry cell;
+  std::string shear_line;                                     // as printed, for provenance
+  std::vector<std::pair<std::string, std::string>> scene_env; // every entry, in file order
+};
+
+bool operator==(const RunInfo &a, const RunInfo &b);
+inline bool operator!=(const RunInfo &a, const RunInfo &b)
+{
+  return !(a == b);
+}
+
+// kc, rot, the speed-up, dt, steps and the angle from the SHEAR line; scale (required, > 0), the
+// scene and H0 (when a --var changed it) from scene.env. Throws std::runtime_error naming the file
+// for a missing scene.env or SHEAR line, a missing or malformed scale, and a scene.env whose kc,
+// speedup or angle contradict the SHEAR line (files of two different runs).
+RunInfo read_run_info(const std::filesystem::path &run_folder);
+RunInfo make_run_info(const std::string &folder, const SceneEnv &env, const ShearLine &shear);
+
+} // namespace splitbottom
