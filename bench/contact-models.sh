@@ -7,6 +7,7 @@
 # with its history updated, so the pair time per atom-step compares the force kernels alone.
 # Rounds interleave the models, so that a busy machine slows them alike; the median round counts.
 # Prints a table; writes it to bench/results/contact-models-np<N>.txt.
+# luding: the plugin's specialised kernel (default) and pair granular's generic path (fast no).
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 root=$(cd "$here/.." && pwd)
@@ -31,13 +32,17 @@ if [[ ! -f $out/packing.data ]]; then
 fi
 
 tail_args="damping velocity tangential linear_history 28.57 0.25 0.01"
+# name -> "pair_style arguments | pair_coeff model"; luding runs the plugin's specialised kernel
+# unless "fast no" keeps pair granular's generic path
 declare -A models=(
-  [hooke]="hooke 100 0.002 $tail_args"
-  [luding_kc0]="luding 100 0.002 110 0 0.05 $tail_args"
-  [luding_kc50]="luding 100 0.002 110 50 0.05 $tail_args"
-  [jkr]="jkr 1e5 0.002 0.3 0.05 $tail_args"
+  [hooke]=" | hooke 100 0.002 $tail_args"
+  [luding_kc0_generic]="fast no | luding 100 0.002 110 0 0.05 $tail_args"
+  [luding_kc0]=" | luding 100 0.002 110 0 0.05 $tail_args"
+  [luding_kc50_generic]="fast no | luding 100 0.002 110 50 0.05 $tail_args"
+  [luding_kc50]=" | luding 100 0.002 110 50 0.05 $tail_args"
+  [jkr]=" | jkr 1e5 0.002 0.3 0.05 $tail_args"
 )
-order=(hooke luding_kc0 luding_kc50 jkr)
+order=(hooke luding_kc0_generic luding_kc0 luding_kc50_generic luding_kc50 jkr)
 
 run_model() {
   cat >"$out/in.bench" <<DECK
@@ -47,8 +52,8 @@ atom_modify map array
 boundary p p fm
 comm_modify vel yes
 read_data packing.data
-pair_style granular
-pair_coeff * * $2
+pair_style granular ${2%%|*}
+pair_coeff * * ${2#*|}
 neighbor 0.0002 bin
 neigh_modify every 1000000 delay 1000000 check no
 timestep 1.5e-5

@@ -8,12 +8,17 @@
 #include "atom.h"
 #include "comm.h"
 #include "error.h"
+#include "fix.h"
+#include "fix_neigh_history.h"
+#include "force.h"
 #include "gran_sub_mod.h"
 #include "gran_sub_mod_damping.h"
 #include "gran_sub_mod_normal_luding.h"
 #include "gran_sub_mod_tangential.h"
 #include "granular_model_plugin.h"
 #include "math_const.h"
+#include "math_extra.h"
+#include "neigh_list.h"
 #include "update.h"
 
 #include <cmath>
@@ -64,14 +69,26 @@ PairGranularPlugin::PairGranularPlugin(LAMMPS *lmp) : PairGranular(lmp)
   PairGranular::settings(0, nullptr);
   cutoff_global_setting = -1.0;
   reported_dt = -1.0;
+  fast_allowed = 1;
+  fast_state = -1;
 }
 
 /* ---------------------------------------------------------------------- */
 
 void PairGranularPlugin::settings(int narg, char **arg)
 {
-  PairGranular::settings(narg, arg);
-  cutoff_global_setting = (narg == 1) ? utils::numeric(FLERR, arg[0], false, lmp) : -1.0;
+  // "fast yes/no" is this style's; the rest (an optional global cutoff) goes to PairGranular
+  std::vector<char *> rest;
+  for (int i = 0; i < narg; i++) {
+    if (strcmp(arg[i], "fast") == 0) {
+      if (i + 1 >= narg) error->all(FLERR, "Pair style granular: fast needs yes or no");
+      fast_allowed = utils::logical(FLERR, arg[++i], false, lmp);
+    } else {
+      rest.push_back(arg[i]);
+    }
+  }
+  PairGranular::settings((int) rest.size(), rest.data());
+  cutoff_global_setting = (rest.size() == 1) ? utils::numeric(FLERR, rest[0], false, lmp) : -1.0;
 }
 
 /* ----------------------------------------------------------------------
@@ -119,6 +136,207 @@ void PairGranularPlugin::init_style()
 {
   PairGranular::init_style();
   report_stability();
+  fast_state = -1;    // decided at the first compute(), once init_one() has mixed all pairs
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairGranularPlugin::compute(int eflag, int vflag)
+{
+  if (fast_state < 0) fast_state = setup_fast_path() ? 1 : 0;
+  if (fast_state == 1)
+    compute_fast(eflag, vflag);
+  else
+    PairGranular::compute(eflag, vflag);
+}
+
+/* ----------------------------------------------------------------------
+   true if every type pair uses exactly luding + damping velocity +
+   tangential linear_history, with no rolling, twisting, heat or rigid bodies
+------------------------------------------------------------------------- */
+
+bool PairGranularPlugin::setup_fast_path()
+{
+  if (!fast_allowed || !use_history || fix_rigid) return false;
+  const int n = atom->ntypes;
+  fast_coeffs.assign((n + 1) * (n + 1), FastCoeffs());
+  for (int i = 1; i <= n; i++) {
+    for (int j = 1; j <= n; j++) {
+      GranularModel *m = models_list[types_indices[i][j]];
+      auto normal = dynamic_cast<GranSubModNormalLuding *>(m->normal_model);
+      if (!normal || m->damping_model->name != "velocity" ||
+          m->tangential_model->name != "linear_history" || m->sub_models[ROLLING]->name != "none" ||
+          m->sub_models[TWISTING]->name != "none" || m->sub_models[HEAT]->name != "none")
+        return false;
+      FastCoeffs &c = fast_coeffs[i * (n + 1) + j];
+      c.law = normal->get_law();
+      c.damp = normal->get_damp();
+      c.kt = m->tangential_model->get_k();
+      c.xt = m->tangential_model->coeffs[1];
+      c.mu = m->tangential_model->get_mu();
+      c.limit_damping = m->limit_damping;
+      c.normal_index = m->normal_model->history_index;
+      c.tangential_index = m->tangential_model->history_index;
+    }
+  }
+  if (comm->me == 0)
+    utils::logmesg(lmp, "Pair granular: specialised luding/velocity/linear_history kernel\n");
+  return true;
+}
+
+/* ----------------------------------------------------------------------
+   the generic path of PairGranular::compute() with GranularModel::check_contact()
+   and calculate_forces() for this one combination, operation by operation, so
+   that both give the same numbers; the normal law is the shared LudingLaw
+------------------------------------------------------------------------- */
+
+void PairGranularPlugin::compute_fast(int eflag, int vflag)
+{
+  using namespace MathExtra;
+  static constexpr double EPSILON = 1e-10;    // as in gran_sub_mod_tangential.cpp
+
+  ev_init(eflag, vflag);
+  const bool history_update = update->setupflag == 0;
+  const double dt = update->dt;
+
+  double **x = atom->x;
+  double **v = atom->v;
+  double **f = atom->f;
+  double **omega = atom->omega;
+  double **torque = atom->torque;
+  const double *radius = atom->radius;
+  const double *rmass = atom->rmass;
+  const int *type = atom->type;
+  const int *mask = atom->mask;
+  const int nlocal = atom->nlocal;
+  const int newton_pair = force->newton_pair;
+  const double *special_lj = force->special_lj;
+  const int ntp1 = atom->ntypes + 1;
+  const int size_hist = get_size_history();
+
+  const int inum = list->inum;
+  const int *ilist = list->ilist;
+  const int *numneigh = list->numneigh;
+  int **firstneigh = list->firstneigh;
+  int **firsttouch = fix_history->firstflag;
+  double **firsthistory = fix_history->firstvalue;
+
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    const int itype = type[i];
+    int *touch = firsttouch[i];
+    double *allhistory = firsthistory[i];
+    const int *jlist = firstneigh[i];
+    const int jnum = numneigh[i];
+
+    for (int jj = 0; jj < jnum; jj++) {
+      int j = jlist[jj];
+      const double factor_lj = special_lj[sbmask(j)];
+      j &= NEIGHMASK;
+      if (factor_lj == 0) continue;
+
+      double *history = &allhistory[size_hist * jj];
+      double dx[3];
+      sub3(x[i], x[j], dx);
+      const double rsq = lensq3(dx);
+      const double radi = radius[i], radj = radius[j];
+      const double radsum = radi + radj;
+      if (!(rsq < radsum * radsum)) {
+        touch[jj] = 0;
+        for (int k = 0; k < size_hist; k++) history[k] = 0.0;
+        continue;
+      }
+      touch[jj] = 1;
+      const FastCoeffs &c = fast_coeffs[itype * ntp1 + type[j]];
+
+      double mi = rmass[i], mj = rmass[j];
+      double meff = mi * mj / (mi + mj);
+      if (mask[i] & freeze_group_bit) meff = mj;
+      if (mask[j] & freeze_group_bit) meff = mi;
+      (void) meff;    // damping velocity does not use it
+
+      // geometry and relative velocities
+      const double Reff = radi * radj / radsum;
+      const double r = sqrt(rsq);
+      const double rinv = 1.0 / r;
+      const double delta = radsum - r;
+      double nx[3], vr[3], vn[3], vt[3], wr[3], vtr[3], temp[3];
+      scale3(rinv, dx, nx);
+      sub3(v[i], v[j], vr);
+      const double vnnr = dot3(vr, nx);
+      scale3(vnnr, nx, vn);
+      sub3(vr, vn, vt);
+      scaleadd3(radi, omega[i], radj, omega[j], wr);
+      cross3(wr, nx, temp);
+      sub3(vt, temp, vtr);
+
+      // normal force: luding + damping velocity
+      double *hn = &history[c.normal_index];
+      const LudingLaw::State s = c.law.evaluate(delta, hn[0], 2.0 * Reff);
+      if (history_update) hn[0] = s.dmax;
+      const double damp_prefactor = c.damp;
+      double Fntot = s.force + (-damp_prefactor * vnnr);
+      if (c.limit_damping && Fntot < 0.0) Fntot = 0.0;
+      const double Fncrit = fabs(Fntot + c.law.kc * delta);
+
+      // tangential force: linear_history
+      double fs[3];
+      const double damp = c.xt * damp_prefactor;
+      const double Fscrit = Fncrit * c.mu;
+      double *ht = &history[c.tangential_index];
+      if (history_update) {
+        const double rsht = dot3(ht, nx);
+        if ((fabs(rsht) * c.kt) > (EPSILON * Fscrit)) {
+          const double shrmag = len3(ht);
+          scale3(rsht, nx, temp);
+          sub3(ht, temp, ht);
+          const double prjmag = len3(ht);
+          scale3(prjmag > 0 ? shrmag / prjmag : 0, ht);
+        }
+        scale3(dt, vtr, temp);
+        add3(ht, temp, ht);
+      }
+      scale3(-c.kt, ht, fs);
+      scale3(damp, vtr, temp);
+      sub3(fs, temp, fs);
+      const double magfs = len3(fs);
+      if (magfs > Fscrit) {
+        if (len3(ht) != 0.0) {
+          const double magfs_inv = 1.0 / magfs;
+          scale3(Fscrit * magfs_inv, fs, ht);
+          scale3(damp, vtr, temp);
+          add3(ht, temp, ht);
+          scale3(-1.0 / c.kt, ht);
+          scale3(Fscrit * magfs_inv, fs);
+        } else {
+          zero3(fs);
+        }
+      }
+
+      // forces and torques
+      double forces[3], torquesi[3], torquesj[3];
+      scale3(Fntot, nx, forces);
+      add3(forces, fs, forces);
+      cross3(nx, fs, torquesi);
+      scale3(-1, torquesi);
+      copy3(torquesi, torquesj);
+      scale3(radi - 0.5 * delta, torquesi);
+      scale3(radj - 0.5 * delta, torquesj);
+
+      scale3(factor_lj, forces);
+      add3(f[i], forces, f[i]);
+      scale3(factor_lj, torquesi);
+      add3(torque[i], torquesi, torque[i]);
+      if (newton_pair || j < nlocal) {
+        sub3(f[j], forces, f[j]);
+        scale3(factor_lj, torquesj);
+        add3(torque[j], torquesj, torque[j]);
+      }
+      if (evflag)
+        ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, forces[0], forces[1], forces[2], dx[0],
+                     dx[1], dx[2]);
+    }
+  }
 }
 
 /* ----------------------------------------------------------------------

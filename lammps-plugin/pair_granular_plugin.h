@@ -6,9 +6,11 @@
 #ifndef LMP_PAIR_GRANULAR_PLUGIN_H
 #define LMP_PAIR_GRANULAR_PLUGIN_H
 
+#include "gran_sub_mod_normal_luding.h"
 #include "pair_granular.h"
 
 #include <string>
+#include <vector>
 
 namespace LAMMPS_NS {
 
@@ -30,6 +32,7 @@ namespace LAMMPS_NS {
 class PairGranularPlugin : public PairGranular {
  public:
   PairGranularPlugin(class LAMMPS *);
+  void compute(int, int) override;
   void settings(int, char **) override;
   void coeff(int, char **) override;
   void init_style() override;
@@ -40,6 +43,22 @@ class PairGranularPlugin : public PairGranular {
  protected:
   double cutoff_global_setting;    // copy of the private cutoff_global, for restarts
   double reported_dt;              // time step of the last stability report
+
+  // Specialised kernel for the split-bottom combination: luding normal, damping velocity,
+  // tangential linear_history, nothing else. Same arithmetic and history layout as the generic
+  // path; chosen per run when every type pair uses that combination ("pair_style granular
+  // fast no" keeps the generic path).
+  struct FastCoeffs {
+    Granular_NS::LudingLaw law;
+    double damp, kt, xt, mu;
+    int limit_damping, normal_index, tangential_index;
+  };
+  int fast_allowed;                       // user setting
+  int fast_state;                         // -1: not yet decided for this run, 0: generic, 1: fast
+  std::vector<FastCoeffs> fast_coeffs;    // per type pair, (ntypes+1)^2
+
+  bool setup_fast_path();
+  void compute_fast(int, int);
 
   Granular_NS::GranularModel *make_standin(Granular_NS::GranularModel *);
   void report_stability();

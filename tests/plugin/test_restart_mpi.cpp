@@ -52,9 +52,9 @@ write_restart packing.restart
 )deck";
 
 // continues the packing from its restart file under shear; dumps forces and contacts
-std::string continue_deck(const std::string &restart, int steps)
+std::string continue_deck(const std::string &restart, int steps, const std::string &extra = "")
 {
-  return setup + "read_restart " + restart + "\n" + model + R"deck(
+  return setup + "read_restart " + restart + "\n" + extra + model + R"deck(
 velocity all ramp vx 0 0.05 z 0 0.02 sum yes
 dump f all custom )deck" +
          std::to_string(steps) + R"deck( forces.dump id x y z fx fy fz tqx tqy tqz
@@ -105,10 +105,11 @@ class History : public ::testing::Test {
   }
 
   static LmpRun continued(const std::string &name, int nproc, const std::string &newton,
-                          const std::string &cut = "", int steps = 200)
+                          const std::string &cut = "", int steps = 200,
+                          const std::string &extra = "")
   {
-    auto run =
-        run_lmp(name, continue_deck(packing(cut).string(), steps), nproc, "", vars(newton, cut));
+    auto run = run_lmp(name, continue_deck(packing(cut).string(), steps, extra), nproc, "",
+                       vars(newton, cut));
     EXPECT_EQ(run.exit_code, 0) << run.output;
     return run;
   }
@@ -179,4 +180,36 @@ TEST_F(History, RestartContinuesLikeAnUninterruptedRun)
     if (!cut.empty())
       EXPECT_TRUE(part2.contains("master list distance cutoff = 0.0028")) << part2.output;
   }
+}
+
+TEST_F(History, FastKernelMatchesTheGenericPath)
+{
+  // the same sheared packing (every branch of the law present), 200 steps each way
+  auto fast = continued("fast", 1, "on");
+  auto generic = continued("generic", 1, "on", "", 200, "pair_style granular fast no\n");
+  EXPECT_TRUE(fast.contains("specialised luding/velocity/linear_history kernel")) << fast.output;
+  EXPECT_FALSE(generic.contains("specialised")) << generic.output;
+  const auto a = last_dump_frame(fast.dir / "forces.dump");
+  const auto b = last_dump_frame(generic.dir / "forces.dump");
+  ASSERT_GT(a.size(), 300u);
+  EXPECT_LT(max_rel_diff(a, b, 1, 4), 1e-15) << "positions";
+  EXPECT_LT(max_rel_diff(a, b, 4, 7), 1e-13) << "forces";
+  EXPECT_LT(max_rel_diff(a, b, 7, 10), 1e-13) << "torques";
+  // and the histories: branch, maximum overlap and pull-off force of every contact
+  const auto ca = last_dump_frame(fast.dir / "contacts.dump");
+  const auto cb = last_dump_frame(generic.dir / "contacts.dump");
+  ASSERT_EQ(ca.size(), cb.size());
+  EXPECT_LT(max_rel_diff(ca, cb, 0, 1), 1e-15) << "branches";
+  EXPECT_LT(max_rel_diff(ca, cb, 1, 3), 1e-13) << "maximum overlaps, pull-off forces";
+  // a run can switch paths: generic then fast equals generic then generic (same history layout)
+  const std::string first =
+      continue_deck(packing("").string(), 100, "pair_style granular fast no\n");
+  auto mixed =
+      run_lmp("mixed", first + "pair_style granular fast yes\nrun 100\n", 1, "", vars("on", ""));
+  auto plain = run_lmp("plain", first + "run 100\n", 1, "", vars("on", ""));
+  ASSERT_EQ(mixed.exit_code, 0) << mixed.output;
+  ASSERT_EQ(plain.exit_code, 0) << plain.output;
+  const auto m = last_dump_frame(mixed.dir / "forces.dump");
+  const auto g = last_dump_frame(plain.dir / "forces.dump");
+  EXPECT_LT(max_rel_diff(m, g, 4, 7), 1e-13) << "forces after switching to the fast kernel";
 }
