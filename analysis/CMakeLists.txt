@@ -13,19 +13,29 @@ add_library(splitbottom_analysis STATIC
   src/band_analysis.cpp
   src/axisymmetric_fields.cpp
   src/band_report.cpp
+  src/bond_number.cpp
   src/chunk_io.cpp
+  src/contact_law.cpp
+  src/contact_region.cpp
+  src/contact_sample.cpp
+  src/contact_stress.cpp
   src/dump_io.cpp
   src/erf_profile_fit.cpp
   src/fields_report.cpp
   src/filling_height.cpp
+  src/force_pdf.cpp
+  src/force_report.cpp
+  src/force_statistics.cpp
   src/fit_result.cpp
   src/least_squares.cpp
+  src/measure_status.cpp
   src/profile.cpp
   src/profile_io.cpp
   src/ries_fit.cpp
   src/run_info.cpp
   src/run_snapshots.cpp
   src/snapshot_h5.cpp
+  src/strain_rate_directions.cpp
   src/synthetic_profile.cpp
   src/unger_fit.cpp
 )
@@ -49,9 +59,11 @@ endif()
 
 add_executable(sbtool
   tool/main.cpp
+  tool/bond_command.cpp
   tool/convert_command.cpp
   tool/fields_command.cpp
   tool/fit_command.cpp
+  tool/forces_command.cpp
   tool/plot_command.cpp
   tool/synth_command.cpp
 )

@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 
 #include <cstdint>
+#include <optional>
 #include <string>
 
 namespace sbtool {
@@ -88,5 +89,40 @@ struct PlotArgs {
 };
 CLI::App *add_plot_command(CLI::App &app, PlotArgs &args);
 int run_plot(const PlotArgs &args);
+
+// Options shared by `bond` and `forces`: the run folder, which snapshots, the contact law.
+struct SnapshotArgs {
+  std::string run;
+  std::optional<std::int64_t> step; // default: the last step with both dumps
+  bool all = false;                 // pool every step with both dumps
+  double k1_N_per_m = 100.0, kp_N_per_m = 110.0, phi_f = 0.05;
+  std::optional<double> kc_N_per_m; // default: the run's
+  std::size_t layers = 5;
+};
+
+struct BondArgs {
+  SnapshotArgs snapshots;
+  double layer_diameters = 2.0;
+  std::optional<double> H_m; // top of the layers; default the run's nominal filling height
+  std::optional<double> p_max_Pa;
+  std::string json_out;
+};
+CLI::App *add_bond_command(CLI::App &app, BondArgs &args);
+int run_bond(const BondArgs &args);
+
+struct ForcesArgs {
+  SnapshotArgs snapshots;
+  std::string fit_json;
+  std::string profile;
+  std::optional<double> H_m, Rs_m; // with --profile
+  std::string select = "inside";
+  double bin_width = 0.1;
+  double tail_min = 1.0;
+  double threshold = 0.9;
+  std::string csv_out;
+  std::string json_out;
+};
+CLI::App *add_forces_command(CLI::App &app, ForcesArgs &args);
+int run_forces(const ForcesArgs &args);
 
 } // namespace sbtool

@@ -9,10 +9,12 @@
 
 int main(int argc, char **argv)
 {
-  CLI::App app{"sbtool: shear-band analysis of split-bottom cell runs\n\n"
-               "Exit codes: 0 success, 1 a fit failed or H was not found (reported), 2 bad usage, "
-               "unreadable or malformed input, or a missing external tool.",
-               "sbtool"};
+  CLI::App app{
+      "sbtool: shear-band analysis of split-bottom cell runs\n\n"
+      "Exit codes: 0 success, 1 a fit or measure failed or H was not found (reported), 2 bad "
+      "usage, "
+      "unreadable or malformed input, or a missing external tool.",
+      "sbtool"};
   app.require_subcommand(1);
   app.fallthrough(false);
 
@@ -21,11 +23,15 @@ int main(int argc, char **argv)
   sbtool::FitArgs fit_args;
   sbtool::SynthArgs synth_args;
   sbtool::PlotArgs plot_args;
+  sbtool::BondArgs bond_args;
+  sbtool::ForcesArgs forces_args;
   auto *convert = sbtool::add_convert_command(app, convert_args);
   auto *fields = sbtool::add_fields_command(app, fields_args);
   auto *fit = sbtool::add_fit_command(app, fit_args);
   auto *synth = sbtool::add_synth_command(app, synth_args);
   auto *plot = sbtool::add_plot_command(app, plot_args);
+  auto *bond = sbtool::add_bond_command(app, bond_args);
+  auto *forces = sbtool::add_forces_command(app, forces_args);
 
   try {
     app.parse(argc, argv);
@@ -41,6 +47,8 @@ int main(int argc, char **argv)
     if (*fit) return sbtool::run_fit(fit_args);
     if (*synth) return sbtool::run_synth(synth_args);
     if (*plot) return sbtool::run_plot(plot_args);
+    if (*bond) return sbtool::run_bond(bond_args);
+    if (*forces) return sbtool::run_forces(forces_args);
   } catch (const std::exception &e) {
     fmt::print(stderr, "sbtool: error: {}\n", e.what());
     return sbtool::exit_usage;

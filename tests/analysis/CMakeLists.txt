@@ -3,10 +3,12 @@ find_package(nlohmann_json 3 CONFIG REQUIRED)
 add_executable(splitbottom_analysis_tests
   axisymmetric_fields_test.cpp
   band_analysis_test.cpp
+  bond_number_test.cpp
   chunk_io_test.cpp
   dump_io_test.cpp
   erf_profile_fit_test.cpp
   filling_height_test.cpp
+  force_statistics_test.cpp
   profile_io_test.cpp
   ries_fit_test.cpp
   run_info_test.cpp
@@ -22,7 +24,7 @@ gtest_discover_tests(splitbottom_analysis_tests)
 
 # Drives the built binary as a user would; the path comes from the build system, not from PATH.
 # The library only reads back what the binary wrote.
-add_executable(sbtool_cli_tests sbtool_cli_test.cpp sbtool_convert_test.cpp)
+add_executable(sbtool_cli_tests sbtool_cli_test.cpp sbtool_convert_test.cpp sbtool_forces_test.cpp)
 target_link_libraries(sbtool_cli_tests
   PRIVATE splitbottom_analysis GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(sbtool_cli_tests PRIVATE

@@ -1,0 +1,130 @@
+#include "commands.hpp"
+#include "snapshot_args.hpp"
+
+#include "splitbottom/bond_number.hpp"
+#include "splitbottom/force_report.hpp"
+#include "splitbottom/run_snapshots.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <stdexcept>
+#include <vector>
+
+namespace sbtool {
+
+void add_snapshot_options(CLI::App &cmd, SnapshotArgs &args)
+{
+  cmd.add_option("--run", args.run, "Run folder (its dumps, scene.env and SHEAR line)")->required();
+  auto *step = cmd.add_option("--step", args.step,
+                              "Snapshot step (default: the last with particle and contact dumps)");
+  cmd.add_flag("--all", args.all, "Pool every snapshot that has both dumps")->excludes(step);
+  cmd.add_option("--layers", args.layers, "Height layers (pressure levels) from 0 to H")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1000));
+  cmd.add_option("--k1", args.k1_N_per_m, "Loading stiffness k1 [N/m]")->capture_default_str();
+  cmd.add_option("--kp", args.kp_N_per_m, "Limit unloading stiffness kp [N/m]")
+      ->capture_default_str();
+  cmd.add_option("--phi-f", args.phi_f, "Plastic limit fraction phi_f [-]")->capture_default_str();
+  cmd.add_option("--kc", args.kc_N_per_m, "Adhesion stiffness kc [N/m] (default: the run's)");
+}
+
+std::ofstream open_output_file(const std::string &path)
+{
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error(fmt::format("{}: cannot open for writing", path));
+  return out;
+}
+
+LoadedRun load_run(const SnapshotArgs &args)
+{
+  LoadedRun run;
+  run.info = splitbottom::read_run_info(args.run);
+  run.law.k1_N_per_m = args.k1_N_per_m;
+  run.law.kp_N_per_m = args.kp_N_per_m;
+  run.law.phi_f = args.phi_f;
+  run.law.kc_N_per_m = args.kc_N_per_m.value_or(run.info.kc_N_per_m);
+  splitbottom::validate(run.law); // std::invalid_argument: exit 2
+  const splitbottom::RunSnapshots snapshots(args.run);
+  const auto particle_steps = snapshots.particle_steps();
+  std::vector<std::int64_t> steps;
+  for (const auto s : snapshots.contact_steps())
+    if (std::binary_search(particle_steps.begin(), particle_steps.end(), s)) steps.push_back(s);
+  if (steps.empty())
+    throw std::runtime_error(
+        fmt::format("{}: no step with both a particle and a contact dump", args.run));
+  if (args.step) {
+    if (!std::binary_search(steps.begin(), steps.end(), *args.step))
+      throw std::runtime_error(
+          fmt::format("{}: no particle and contact dumps at step {}", args.run, *args.step));
+    steps = {*args.step};
+  } else if (!args.all) {
+    steps = {steps.back()};
+  }
+  for (const auto s : steps)
+    splitbottom::append(
+        run.set, splitbottom::make_contact_set(snapshots.contacts(s), snapshots.particles(s)));
+  run.steps = steps.size() == 1
+                  ? fmt::format("step {}", steps[0])
+                  : fmt::format("{} steps {}-{}", steps.size(), steps.front(), steps.back());
+  return run;
+}
+
+CLI::App *add_bond_command(CLI::App &app, BondArgs &args)
+{
+  auto *cmd = app.add_subcommand(
+      "bond", "Global and local granular Bond numbers of a run's contact snapshot(s)");
+  add_snapshot_options(*cmd, args.snapshots);
+  cmd->add_option("--layer", args.layer_diameters,
+                  "Bottom layer for the global <f>, in mean diameters")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--H", args.H_m, "Top of the local layers [m] (default: nominal filling height)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--p-max", args.p_max_Pa,
+                  "p_max of Appendix A [Pa] (default: k1 delta^p_max / A, A = 4 pi <a^2>/(phi C "
+                  "g2) per layer)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--json", args.json_out, "Write the Bond numbers as JSON");
+  return cmd;
+}
+
+int run_bond(const BondArgs &args)
+{
+  const auto run = load_run(args.snapshots);
+  splitbottom::GlobalBondOptions global_options;
+  global_options.law = run.law;
+  global_options.layer_diameters = args.layer_diameters;
+  const auto global = splitbottom::global_bond_number(run.set, global_options);
+
+  splitbottom::LocalBondOptions local_options;
+  local_options.law = run.law;
+  local_options.p_max_Pa = args.p_max_Pa;
+  const double H = args.H_m.value_or(run.info.cell.nominal_filling_height_m);
+  std::vector<splitbottom::LocalBondNumber> local;
+  const auto n = args.snapshots.layers;
+  for (std::size_t i = 0; i < n; ++i) {
+    splitbottom::ContactRegion region;
+    region.z_min_m = H * static_cast<double>(i) / static_cast<double>(n);
+    region.z_max_m = H * static_cast<double>(i + 1) / static_cast<double>(n);
+    region.r_min_m = run.info.cell.inner_radius_m;
+    region.r_max_m = run.info.cell.outer_radius_m;
+    local.push_back(splitbottom::local_bond_number(run.set, region, local_options));
+  }
+
+  fmt::print("run: {} ({}), kc = {} N/m, k1 = {} N/m, kp = {} N/m, phi_f = {}\n",
+             args.snapshots.run, run.steps, run.law.kc_N_per_m, run.law.k1_N_per_m,
+             run.law.kp_N_per_m, run.law.phi_f);
+  fmt::print("{}", splitbottom::bond_summary(global, local));
+  if (!args.json_out.empty())
+    open_output_file(args.json_out) << splitbottom::bond_json(global, local) << '\n';
+  if (!global.ok()) {
+    fmt::print(stderr, "sbtool bond: no global Bond number: {}\n", global.reason);
+    return exit_fit_failed;
+  }
+  return exit_ok;
+}
+
+} // namespace sbtool

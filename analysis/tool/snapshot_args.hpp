@@ -1,0 +1,31 @@
+#pragma once
+
+// Internal to sbtool: the options `bond` and `forces` share, and the contact set they read.
+
+#include "commands.hpp"
+
+#include "splitbottom/contact_law.hpp"
+#include "splitbottom/contact_sample.hpp"
+#include "splitbottom/run_info.hpp"
+
+#include <fstream>
+#include <string>
+
+namespace sbtool {
+
+void add_snapshot_options(CLI::App &cmd, SnapshotArgs &args);
+
+struct LoadedRun {
+  splitbottom::RunInfo info;
+  splitbottom::LudingParameters law;
+  splitbottom::ContactSet set;
+  std::string steps; // the steps used, for the summary
+};
+
+// Throws std::runtime_error (exit 2) for a folder without dumps or run information, a step with
+// no contact or particle dump, or malformed dumps.
+LoadedRun load_run(const SnapshotArgs &args);
+
+std::ofstream open_output_file(const std::string &path);
+
+} // namespace sbtool

@@ -1,0 +1,138 @@
+// `sbtool bond` and `sbtool forces` end to end on a synthetic run folder: a simple cubic block of
+// grains near the bottom, every contact loaded with k1 delta.
+
+#include "dump_file_support.hpp"
+#include "sbtool_cli_support.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+using sbtool_test::run;
+using sbtool_test::SbtoolCli;
+using splitbottom::test::full_precision;
+
+#define EXPECT_CONTAINS(haystack, needle)                                                          \
+  EXPECT_NE(std::string(haystack).find(needle), std::string::npos)                                 \
+      << "'" << (haystack) << "' does not mention '" << (needle) << "'"
+
+constexpr double kA = 1e-3, kDelta = 1e-5, kForce = 1e-3; // radius, overlap, k1 delta
+
+// n x n x n grains from (x0, 0, a) at spacing 2a - delta; contacts between neighbours.
+void write_block_run(const fs::path &dir, double x0, double z0 = kA, int n = 5)
+{
+  fs::create_directories(dir);
+  splitbottom::test::write_text(dir / "scene.env", "scene=tiny\nkc=50\nscale=1\nspeedup=4\n"
+                                                   "angle=0.3\n");
+  splitbottom::test::write_text(dir / "screen.txt",
+                                splitbottom::test::shear_line(50, 0.5, 1e-4, 6000, "0.3"));
+  const double s = 2 * kA - kDelta;
+  auto id = [n](int i, int j, int l) { return 1 + i + n * (j + n * l); };
+  std::string particles = splitbottom::test::dump_header(
+      1000, static_cast<std::size_t>(n * n * n), "ATOMS", splitbottom::test::kParticleColumns);
+  std::string rows;
+  std::size_t n_pairs = 0;
+  for (int l = 0; l < n; ++l)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) {
+        particles += std::to_string(id(i, j, l)) + " 1 " + full_precision(kA) + " 8.4e-6 " +
+                     full_precision(x0 + i * s) + " " + full_precision(j * s) + " " +
+                     full_precision(z0 + l * s) + " 0 0 0 0 0 0\n";
+        for (int axis = 0; axis < 3; ++axis) {
+          const int ii = i + (axis == 0), jj = j + (axis == 1), ll = l + (axis == 2);
+          if (ii == n || jj == n || ll == n) continue;
+          // id1 = (i, j, l), id2 its neighbour: dx = -s along the axis, the force pushes id1 away
+          double d[3] = {0, 0, 0};
+          d[axis] = -s;
+          rows += std::to_string(id(i, j, l)) + " " + std::to_string(id(ii, jj, ll)) + " " +
+                  full_precision(s);
+          for (double v : d) rows += " " + full_precision(v);
+          for (double v : d) rows += " " + full_precision(v / s * kForce);
+          rows += " 0 0 0 1 " + full_precision(kDelta) + " -1e-4 \n";
+          ++n_pairs;
+        }
+      }
+  splitbottom::test::write_text(dir / "particles.1000.dump", particles);
+  splitbottom::test::write_text(
+      dir / "contacts.1000.dump",
+      splitbottom::test::dump_header(1000, n_pairs, "ENTRIES", splitbottom::test::kContactColumns) +
+          rows);
+}
+
+void write_fit_json(const fs::path &path)
+{
+  std::ofstream(path) << R"({"H_m": 0.0365, "Rs_m": 0.085,
+    "rows": [{"status": "ok", "parameters": {"A2": {"value": 0.5, "error": 0.01}}}],
+    "unger": {"status": "ok", "parameters": {"beta": {"value": 2.52, "error": 0.01}}},
+    "ries": {"status": "ok", "parameters": {"Wtop": {"value": 0.0117, "error": 0.0001},
+                                            "gamma": {"value": 0.507, "error": 0.01}}}})";
+}
+
+TEST_F(SbtoolCli, BondPrintsTheGlobalBondNumber)
+{
+  write_block_run(dir_ / "kc50", 0.05);
+  const auto r =
+      run("bond --run '" + (dir_ / "kc50").string() + "' --json '" + path("bo.json") + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  // f_m = -50 * 10 / 160 * 5.5e-4 N, <f> = 1 mN
+  const double bo = 50.0 * 10.0 / 160.0 * 5.5e-4 / kForce;
+  EXPECT_CONTAINS(r.output, "global Bond number Bo = 1.719");
+  const auto j = nlohmann::json::parse(std::ifstream(path("bo.json")));
+  EXPECT_NEAR(j["global"]["bond_number"].get<double>(), bo, 1e-9);
+  EXPECT_EQ(j["local"].size(), 5u);
+}
+
+TEST_F(SbtoolCli, BondExitCodes)
+{
+  // nothing within two diameters of the bottom: the measure fails
+  write_block_run(dir_ / "high", 0.05, 0.02);
+  auto r = run("bond --run '" + (dir_ / "high").string() + "'");
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_CONTAINS(r.output, "no_contacts");
+  r = run("bond --run '" + (dir_ / "high").string() + "' --step 5");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_CONTAINS(r.output, "no particle and contact dumps at step 5");
+  r = run("bond --run '" + (dir_ / "missing").string() + "'");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  r = run("bond");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+}
+
+TEST_F(SbtoolCli, ForcesPerLayerAndExitCodes)
+{
+  write_block_run(dir_ / "kc50", 0.05);
+  write_fit_json(dir_ / "fit.json");
+  const std::string base =
+      "forces --run '" + (dir_ / "kc50").string() + "' --fit '" + path("fit.json") + "'";
+  // the block sits at r = 0.05-0.06 m, far inside the band at 0.08 m: nothing inside it
+  auto r = run(base);
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_CONTAINS(r.output, "no_contacts");
+  r = run(base + " --select all --layers 3 --csv '" + path("f.csv") + "' --json '" +
+          path("f.json") + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_CONTAINS(r.output, "<f> = 0.001 N");
+  EXPECT_CONTAINS(r.output, "tail fit: too_few_points");
+  const auto j = nlohmann::json::parse(std::ifstream(path("f.json")));
+  ASSERT_EQ(j.size(), 3u);
+  EXPECT_EQ(j[0]["status"], "ok");
+  EXPECT_NEAR(j[0]["mean_force_N"].get<double>(), kForce, 1e-12);
+  EXPECT_TRUE(fs::exists(path("f.csv")));
+
+  EXPECT_EQ(run(base + " --select sideways").exit_code, 2);
+  EXPECT_EQ(run("forces --run '" + (dir_ / "kc50").string() + "'").exit_code, 2); // no band
+  std::ofstream(path("bad.json")) << R"({"H_m": 0.0365, "Rs_m": 0.085, "unger": {"status":
+    "no_band", "reason": "flat"}, "ries": {"status": "ok"}})";
+  r = run("forces --run '" + (dir_ / "kc50").string() + "' --fit '" + path("bad.json") + "'");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_CONTAINS(r.output, "the unger fit failed (no_band): flat");
+}
+
+} // namespace
