@@ -230,7 +230,12 @@ RunInfo make_run_info(const std::string &folder, const SceneEnv &env, const Shea
 
   if (const auto kc = env_number("kc"); kc && !same_value(*kc, shear.kc_N_per_m))
     contradiction("kc", *kc, shear.kc_N_per_m);
-  if (const auto angle = env_number("angle"); angle && !same_value(*angle, shear.angle_rad))
+  // scene.env has the requested angle; the deck runs a whole number of snapshot intervals and
+  // its SHEAR line says the angle actually run, so they may differ by half an interval
+  const auto angle = env_number("angle");
+  const double slack = 0.5 * env_number("snapshot_every").value_or(0.0);
+  if (angle && !same_value(*angle, shear.angle_rad) &&
+      std::abs(*angle - shear.angle_rad) > slack * (1.0 + 1e-9))
     contradiction("angle", *angle, shear.angle_rad);
   const auto speedup = env_number("speedup");
   if (shear.speedup && speedup && !same_value(*speedup, *shear.speedup))
