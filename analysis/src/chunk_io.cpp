@@ -64,9 +64,7 @@ void read_header(LineReader &lines, ChunkFile &file)
 
 std::optional<std::size_t> ChunkFile::find_column(std::string_view name) const
 {
-  for (std::size_t k = 0; k < columns.size(); ++k)
-    if (columns[k] == name) return k;
-  return std::nullopt;
+  return detail::find_name(columns, name);
 }
 
 std::size_t ChunkFile::column(std::string_view name) const

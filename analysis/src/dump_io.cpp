@@ -78,9 +78,7 @@ std::vector<double> DumpFrame::column_values(std::size_t column) const
 
 std::optional<std::size_t> DumpFrame::find_column(std::string_view name) const
 {
-  for (std::size_t k = 0; k < columns.size(); ++k)
-    if (columns[k] == name) return k;
-  return std::nullopt;
+  return detail::find_name(columns, name);
 }
 
 std::size_t DumpFrame::column(std::string_view name) const

@@ -113,4 +113,13 @@ class LineReader {
   bool terminated_ = true;
 };
 
+// position of a column by its name in a header
+inline std::optional<std::size_t> find_name(const std::vector<std::string> &names,
+                                            std::string_view name)
+{
+  for (std::size_t k = 0; k < names.size(); ++k)
+    if (names[k] == name) return k;
+  return std::nullopt;
+}
+
 } // namespace splitbottom::detail
