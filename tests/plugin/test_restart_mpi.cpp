@@ -126,6 +126,7 @@ TEST_F(History, PackingHasPlasticAndAdhesiveContacts)
   // the tests below are only meaningful if histories matter
   EXPECT_GT(counts[1] + counts[2] + counts[3] + counts[4], 300);
   EXPECT_GT(counts[2], 50) << "few contacts on un/reloading branches";
+
   for (const auto &c : contacts) EXPECT_GE(c[1], 0.0) << "negative maximum overlap";
 }
 
@@ -184,9 +185,12 @@ TEST_F(History, RestartContinuesLikeAnUninterruptedRun)
 
 TEST_F(History, FastKernelMatchesTheGenericPath)
 {
-  // the same sheared packing (every branch of the law present), 200 steps each way
-  auto fast = continued("fast", 1, "on");
-  auto generic = continued("generic", 1, "on", "", 200, "pair_style granular fast no\n");
+  // the sheared packing with a smaller plastic limit (phi_f = 0.005), so that every branch of the
+  // law is present, 200 steps each way
+  const std::string plastic = "pair_coeff * * luding 100 0.002 200 50 0.005 damping velocity "
+                              "tangential linear_history 28.57 0.25 0.3\n";
+  auto fast = continued("fast", 1, "on", "", 200, plastic);
+  auto generic = continued("generic", 1, "on", "", 200, plastic + "pair_style granular fast no\n");
   EXPECT_TRUE(fast.contains("specialised luding/velocity/linear_history kernel")) << fast.output;
   EXPECT_FALSE(generic.contains("specialised")) << generic.output;
   const auto a = last_dump_frame(fast.dir / "forces.dump");
@@ -199,6 +203,10 @@ TEST_F(History, FastKernelMatchesTheGenericPath)
   const auto ca = last_dump_frame(fast.dir / "contacts.dump");
   const auto cb = last_dump_frame(generic.dir / "contacts.dump");
   ASSERT_EQ(ca.size(), cb.size());
+  int counts[5] = {0, 0, 0, 0, 0};
+  for (const auto &c : cb) counts[static_cast<int>(c[0])]++;
+  for (int branch = 1; branch <= 4; branch++)
+    EXPECT_GT(counts[branch], 0) << "no contact on branch " << branch << " in the compared state";
   EXPECT_LT(max_rel_diff(ca, cb, 0, 1), 1e-15) << "branches";
   EXPECT_LT(max_rel_diff(ca, cb, 1, 3), 1e-13) << "maximum overlaps, pull-off forces";
   // a run can switch paths: generic then fast equals generic then generic (same history layout)
