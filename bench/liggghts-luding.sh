@@ -12,7 +12,7 @@
 #   liggghts_hooke   LIGGGHTS pair gran model hooke/stiffness tangential history (same constants
 #                    as lammps_hooke: this separates LIGGGHTS's pair loop from its Luding kernel)
 #   liggghts_luding  LIGGGHTS pair gran model hooke/hysteresis tangential history
-# and the median round counts. Writes bench/results/liggghts-luding-np1.txt.
+# and the median round counts. Writes bench/results/liggghts-luding-np<N>[-kc<kc>].txt.
 #
 # LIGGGHTS 3.8 (Debian package "liggghts", executable /usr/bin/liggghts) has no model called
 # "luding": Luding's hysteretic spring is "model hooke/hysteresis" (src/normal_model_hooke_hysteresis.h),
@@ -36,12 +36,13 @@ set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 root=$(cd "$here/.." && pwd)
 build=${SPLITBOTTOM_BUILD_DIR:-$root/build}
-steps=1000; rounds=3; kc=0; out=$root/out/bench
+steps=1000; rounds=3; kc=0; np=1; out=$root/out/bench
 # the command line as recorded in the results, without the (machine-specific) --out folder
 args=$(printf '%s ' "$@" | sed -E 's/--out [^ ]+ ?//')
 while [[ $# -gt 0 ]]; do
   case $1 in
     --steps) steps=$2; shift 2 ;; --rounds) rounds=$2; shift 2 ;; --kc) kc=$2; shift 2 ;;
+    --np) np=$2; shift 2 ;;
     --out) out=$2; shift 2 ;; *) echo "unknown argument $1" >&2; exit 2 ;;
   esac
 done
@@ -166,15 +167,21 @@ run_model() {
   local log=$out/log.ll.$1
   if [[ $1 == lammps_* ]]; then
     lammps_deck "$2" >"$out/in.ll.$1"
-    (cd "$out" && "$LMP" -nocite -log "$log" -in "in.ll.$1" >/dev/null) || { echo "$1 failed: see $log" >&2; exit 1; }
+    (cd "$out" && "${mpi[@]}" "$LMP" -nocite -log "$log" -in "in.ll.$1" >/dev/null) || { echo "$1 failed: see $log" >&2; exit 1; }
   else
     liggghts_deck "$2" >"$out/in.ll.$1"
-    (cd "$out" && "$LIGGGHTS" -log "$log" -in "in.ll.$1" >/dev/null) || { echo "$1 failed: see $log" >&2; exit 1; }
+    (cd "$out" && "${mpi[@]}" "$LIGGGHTS" -log "$log" -in "in.ll.$1" >/dev/null) || { echo "$1 failed: see $log" >&2; exit 1; }
   fi
-  awk -v t="$(pair_time "$log")" -v n="$(n_atoms "$log")" -v s="$steps" \
-    'BEGIN {if (t == "" || n == "") exit 1; printf "%.6g\n", t/(n*s)*1e6}'
+  # the pair time is the average over ranks: times ranks gives core-seconds
+  awk -v t="$(pair_time "$log")" -v n="$(n_atoms "$log")" -v s="$steps" -v p="$np" \
+    'BEGIN {if (t == "" || n == "") exit 1; printf "%.6g\n", t*p/(n*s)*1e6}'
 }
 
+mpi=()
+if [[ $np -gt 1 ]]; then
+  mpi=(mpirun -np "$np")
+  [[ $(id -u) -ne 0 ]] || mpi+=(--allow-run-as-root)
+fi
 declare -A samples
 for ((r = 1; r <= rounds; r++)); do
   for m in "${order[@]}"; do samples[$m]+="$(run_model "$m" "${models[$m]}") "; done
@@ -184,7 +191,7 @@ ref=$(echo "${samples[lammps_hooke]}" | median)
 mkdir -p "$here/results"
 {
   echo "# LIGGGHTS $(dpkg-query -W -f='${Version}' liggghts 2>/dev/null || echo '?') hooke/hysteresis vs the LAMMPS plugin's luding"
-  echo "# (kp 110, kc $kc, phi_f 0.05 N/m), settled packing of $(n_atoms "$out/log.ll.lammps_hooke") grains, 1 rank,"
+  echo "# (kp 110, kc $kc, phi_f 0.05 N/m), settled packing of $(n_atoms "$out/log.ll.lammps_hooke") grains, $np rank(s),"
   echo "# $steps steps, median of $rounds interleaved rounds; pair time in core-microseconds per atom-step"
   echo "# LIGGGHTS constants: youngsModulus $Y, poissonsRatio 0.25, coefficientRestitution $e,"
   echo "#   characteristicVelocity 1, coefficientMaxElasticStiffness $kp2k1, coefficientAdhesionStiffness $kc2k1,"
@@ -202,4 +209,4 @@ mkdir -p "$here/results"
   echo "# neighbors: pairs in the neighbour list (LAMMPS newton on, LIGGGHTS newton off);"
   echo "# contacts: sum over atoms of compute contact/atom at the last step (each contact twice);"
   echo "# max_fx_N: largest x force on a grain then (a check that the pair style exerts forces)"
-} | tee "$here/results/liggghts-luding-np1.txt"
+} | tee "$here/results/liggghts-luding-np$np$([[ $kc == 0 ]] || echo "-kc$kc").txt"
