@@ -2,6 +2,8 @@
 
 #include "chunk_file_support.hpp"
 
+#include "test_expectations.hpp"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -28,10 +30,6 @@ std::string parse_error(const std::string &text, const ChunkReadOptions &options
   }
   return "";
 }
-
-#define EXPECT_CONTAINS(haystack, needle)                                                          \
-  EXPECT_NE(std::string(haystack).find(needle), std::string::npos)                                 \
-      << "'" << (haystack) << "' does not mention '" << (needle) << "'"
 
 // Three blocks of a 2 x 3 grid (6 chunks), written as the deck writes them: lines 1-3 header,
 // block k's first line at 4 + 7 k.

@@ -2,6 +2,8 @@
 
 #include "dump_file_support.hpp"
 
+#include "test_expectations.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -37,10 +39,6 @@ std::string read_error(const std::string &text, const std::string &name = "parti
   return typed_error(
       text, [](const DumpFrame &) {}, name);
 }
-
-#define EXPECT_CONTAINS(haystack, needle)                                                          \
-  EXPECT_NE(std::string(haystack).find(needle), std::string::npos)                                 \
-      << "'" << (haystack) << "' does not mention '" << (needle) << "'"
 
 // The head of a real particles dump of the tiny scene (rows as LAMMPS formats them, %.10g).
 const char *kRealParticles =

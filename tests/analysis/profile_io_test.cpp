@@ -1,5 +1,7 @@
 #include "splitbottom/profile_io.hpp"
 
+#include "test_expectations.hpp"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -26,10 +28,6 @@ std::string parse_error(const std::string &text)
   }
   return "";
 }
-
-#define EXPECT_CONTAINS(haystack, needle)                                                          \
-  EXPECT_NE(std::string(haystack).find(needle), std::string::npos)                                 \
-      << "'" << (haystack) << "' does not mention '" << (needle) << "'"
 
 TEST(ProfileCsv, ReadsColumnsInAnyOrderWithComments)
 {

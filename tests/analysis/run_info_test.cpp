@@ -2,6 +2,8 @@
 
 #include "dump_file_support.hpp"
 
+#include "test_expectations.hpp"
+
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -19,32 +21,19 @@ namespace {
 
 namespace fs = std::filesystem;
 
-#define EXPECT_CONTAINS(haystack, needle)                                                          \
-  EXPECT_NE(std::string(haystack).find(needle), std::string::npos)                                 \
-      << "'" << (haystack) << "' does not mention '" << (needle) << "'"
-
 // The line the tiny scene printed.
 const char *kRealShearLine =
     "SHEAR: kc = 0 N/m, rot = 0.251327412287184 rad/s (x4), dt = 1.54421678173572e-05 s "
     "(t_c/24.999999999999996447), 64416 steps for 0.25 rad, I ~ 0.024554271626889400543";
 
 // A fresh folder per test under the build tree's temporary directory.
-class RunFolder : public ::testing::Test {
+class RunFolder : public splitbottom::test::TempFolderTest {
  protected:
-  void SetUp() override
-  {
-    const auto *info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() /
-           (std::string("splitbottom_run_info_") + info->name() + "_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
+  RunFolder() : TempFolderTest("splitbottom_run_info_") {}
   void write(const std::string &name, const std::string &text) const
   {
     test::write_text(dir_ / name, text);
   }
-  fs::path dir_;
 };
 
 template <class F> std::string error_of(F f)

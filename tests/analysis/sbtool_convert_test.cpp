@@ -8,6 +8,8 @@
 #include "splitbottom/run_info.hpp"
 #include "splitbottom/snapshot_h5.hpp"
 
+#include "test_expectations.hpp"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -18,10 +20,6 @@ namespace {
 namespace fs = std::filesystem;
 using sbtool_test::run;
 using sbtool_test::SbtoolCli;
-
-#define EXPECT_CONTAINS(haystack, needle)                                                          \
-  EXPECT_NE(std::string(haystack).find(needle), std::string::npos)                                 \
-      << "'" << (haystack) << "' does not mention '" << (needle) << "'"
 
 TEST_F(SbtoolCli, ConvertWritesEveryDumpInStepOrder)
 {

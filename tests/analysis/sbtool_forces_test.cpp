@@ -4,6 +4,8 @@
 #include "dump_file_support.hpp"
 #include "sbtool_cli_support.hpp"
 
+#include "test_expectations.hpp"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -18,10 +20,6 @@ namespace fs = std::filesystem;
 using sbtool_test::run;
 using sbtool_test::SbtoolCli;
 using splitbottom::test::full_precision;
-
-#define EXPECT_CONTAINS(haystack, needle)                                                          \
-  EXPECT_NE(std::string(haystack).find(needle), std::string::npos)                                 \
-      << "'" << (haystack) << "' does not mention '" << (needle) << "'"
 
 constexpr double kA = 1e-3, kDelta = 1e-5, kForce = 1e-3; // radius, overlap, k1 delta
 

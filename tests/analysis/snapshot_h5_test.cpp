@@ -4,6 +4,8 @@
 
 #include "dump_file_support.hpp"
 
+#include "test_expectations.hpp"
+
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -19,22 +21,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-#define EXPECT_CONTAINS(haystack, needle)                                                          \
-  EXPECT_NE(std::string(haystack).find(needle), std::string::npos)                                 \
-      << "'" << (haystack) << "' does not mention '" << (needle) << "'"
-
-class Snapshots : public ::testing::Test {
+class Snapshots : public splitbottom::test::TempFolderTest {
  protected:
-  void SetUp() override
-  {
-    const auto *info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() /
-           (std::string("splitbottom_h5_") + info->name() + "_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path dir_;
+  Snapshots() : TempFolderTest("splitbottom_h5_") {}
 };
 
 RunInfo example_run()
