@@ -58,6 +58,16 @@ template <typename T> void append(std::string &buf, const T *p, std::size_t n = 
   buf.append(reinterpret_cast<const char *>(p), sizeof(T) * n);
 }
 
+// one sub model as GranularModel::write_restart() writes it: name length, name, count, coefficients
+void append_sub_model(std::string &buf, const std::string &name, const double *coeffs, int ncoeff)
+{
+  const int nchar = (int) name.size();
+  append(buf, &nchar);
+  append(buf, name.data(), nchar);
+  append(buf, &ncoeff);
+  append(buf, coeffs, ncoeff);
+}
+
 }    // namespace
 
 /* ---------------------------------------------------------------------- */
@@ -467,24 +477,11 @@ void PairGranularPlugin::read_restart(FILE *fp)
         std::vector<double> coeffs(ncoeff);
         read(coeffs.data(), sizeof(double), ncoeff);
 
-        append(models, &nchar);
-        append(models, name.data(), nchar);
-        append(models, &ncoeff);
-        append(models, coeffs.data(), ncoeff);
-
-        if (GranularModelPlugin::provides(name, (SubModelType) t)) {
-          const int n = (int) strlen(STANDIN_NORMAL);
-          const int nc = STANDIN_NCOEFFS;
-          append(standin, &n);
-          append(standin, STANDIN_NORMAL, n);
-          append(standin, &nc);
-          append(standin, coeffs.data(), nc);
-        } else {
-          append(standin, &nchar);
-          append(standin, name.data(), nchar);
-          append(standin, &ncoeff);
-          append(standin, coeffs.data(), ncoeff);
-        }
+        append_sub_model(models, name, coeffs.data(), ncoeff);
+        if (GranularModelPlugin::provides(name, (SubModelType) t))
+          append_sub_model(standin, STANDIN_NORMAL, coeffs.data(), STANDIN_NCOEFFS);
+        else
+          append_sub_model(standin, name, coeffs.data(), ncoeff);
       }
       int limit_damping = 0;
       read(&limit_damping, sizeof(int), 1);
