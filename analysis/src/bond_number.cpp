@@ -66,6 +66,32 @@ double analytical_pulloff_force_N(const LudingParameters &law, double p_over_p_m
   return -kc * (kp - k1) * plastic_limit_overlap_m * x * x / (kc + k1 + (kp - k1) * x);
 }
 
+GlobalBondNumber global_bond_number(const std::vector<ContactSet> &snapshots,
+                                    const GlobalBondOptions &options)
+{
+  ContactSet pooled;
+  for (const auto &s : snapshots) append(pooled, s);
+  auto b = global_bond_number(pooled, options);
+  if (!b.ok() || snapshots.size() < 2) return b;
+  std::vector<double> values;
+  for (std::size_t i = 0; i < snapshots.size(); ++i) {
+    const auto one = global_bond_number(snapshots[i], options);
+    if (!one.ok()) {
+      b.status = one.status;
+      b.reason = fmt::format("snapshot {}: {}", i, one.reason);
+      return b;
+    }
+    values.push_back(one.bond_number);
+  }
+  const double n = static_cast<double>(values.size());
+  double mean = 0.0;
+  for (const double v : values) mean += v / n;
+  double ss = 0.0;
+  for (const double v : values) ss += (v - mean) * (v - mean);
+  b.bond_number_error = std::sqrt(ss / (n - 1.0) / n);
+  return b;
+}
+
 LocalBondNumber local_bond_number(const ContactSet &set, const ContactRegion &region,
                                   const LocalBondOptions &options)
 {

@@ -20,7 +20,13 @@ void add_snapshot_options(CLI::App &cmd, SnapshotArgs &args)
   cmd.add_option("--run", args.run, "Run folder (its dumps, scene.env and SHEAR line)")->required();
   auto *step = cmd.add_option("--step", args.step,
                               "Snapshot step (default: the last with particle and contact dumps)");
-  cmd.add_flag("--all", args.all, "Pool every snapshot that has both dumps")->excludes(step);
+  auto *all = cmd.add_flag("--all", args.all, "Pool every snapshot that has both dumps");
+  all->excludes(step);
+  cmd.add_option("--skip-angle", args.skip_angle_rad,
+                 "With --all: leave out the snapshots before this rotation angle [rad]")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber)
+      ->needs(all);
   cmd.add_option("--layers", args.layers, "Height layers (pressure levels) from 0 to H")
       ->capture_default_str()
       ->check(CLI::Range(1, 1000));
@@ -62,10 +68,25 @@ LoadedRun load_run(const SnapshotArgs &args)
     steps = {*args.step};
   } else if (!args.all) {
     steps = {steps.back()};
+  } else if (args.skip_angle_rad > 0.0) {
+    // half a step of slack: a snapshot exactly at the angle is kept
+    const double rad_per_step = run.info.rotation_rate_rad_per_s * run.info.timestep_s;
+    steps.erase(std::remove_if(steps.begin(), steps.end(),
+                               [&](std::int64_t s) {
+                                 return (static_cast<double>(s) + 0.5) * rad_per_step <
+                                        args.skip_angle_rad;
+                               }),
+                steps.end());
+    if (steps.empty())
+      throw std::runtime_error(fmt::format("{}: no snapshot after {} rad of rotation (the run "
+                                           "turned {} rad)",
+                                           args.run, args.skip_angle_rad, run.info.angle_rad));
   }
-  for (const auto s : steps)
-    splitbottom::append(
-        run.set, splitbottom::make_contact_set(snapshots.contacts(s), snapshots.particles(s)));
+  for (const auto s : steps) {
+    run.snapshots.push_back(
+        splitbottom::make_contact_set(snapshots.contacts(s), snapshots.particles(s)));
+    splitbottom::append(run.set, run.snapshots.back());
+  }
   run.steps = steps.size() == 1
                   ? fmt::format("step {}", steps[0])
                   : fmt::format("{} steps {}-{}", steps.size(), steps.front(), steps.back());
@@ -97,7 +118,7 @@ int run_bond(const BondArgs &args)
   splitbottom::GlobalBondOptions global_options;
   global_options.law = run.law;
   global_options.layer_diameters = args.layer_diameters;
-  const auto global = splitbottom::global_bond_number(run.set, global_options);
+  const auto global = splitbottom::global_bond_number(run.snapshots, global_options);
 
   splitbottom::LocalBondOptions local_options;
   local_options.law = run.law;

@@ -95,6 +95,7 @@ struct SnapshotArgs {
   std::string run;
   std::optional<std::int64_t> step; // default: the last step with both dumps
   bool all = false;                 // pool every step with both dumps
+  double skip_angle_rad = 0.0;      // with all: leave out the steps before this rotation angle
   double k1_N_per_m = 100.0, kp_N_per_m = 110.0, phi_f = 0.05;
   std::optional<double> kc_N_per_m; // default: the run's
   std::size_t layers = 5;

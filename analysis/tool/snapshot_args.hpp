@@ -10,6 +10,7 @@
 
 #include <fstream>
 #include <string>
+#include <vector>
 
 namespace sbtool {
 
@@ -18,7 +19,8 @@ void add_snapshot_options(CLI::App &cmd, SnapshotArgs &args);
 struct LoadedRun {
   splitbottom::RunInfo info;
   splitbottom::LudingParameters law;
-  splitbottom::ContactSet set;
+  splitbottom::ContactSet set;                      // the snapshots pooled
+  std::vector<splitbottom::ContactSet> snapshots; // one per step used
   std::string steps; // the steps used, for the summary
 };
 

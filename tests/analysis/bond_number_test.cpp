@@ -102,6 +102,32 @@ TEST(GlobalBondNumber, FailuresCarryAReason)
   EXPECT_FALSE(bo.reason.empty());
 }
 
+TEST(GlobalBondNumber, SnapshotsPooledWithTheirSpread)
+{
+  GlobalBondOptions options;
+  options.law.kc_N_per_m = 50.0;
+  // the second snapshot's forces are twice the first's: <f> 1.5 and 3 mN
+  auto twice = bottom_set();
+  for (auto &c : twice.contacts) c.normal_force_N *= 2.0;
+  const auto one = global_bond_number(bottom_set(), options);
+  const auto bo = global_bond_number(std::vector<ContactSet>{bottom_set(), twice}, options);
+  ASSERT_TRUE(bo.ok()) << bo.reason;
+  EXPECT_EQ(bo.frames, 2u);
+  EXPECT_EQ(bo.n_contacts, 8u);
+  EXPECT_NEAR(bo.mean_force_N, 2.25e-3, 1e-15);
+  EXPECT_NEAR(bo.bond_number, one.bond_number / 1.5, 1e-12);
+  // per snapshot Bo and Bo/2: s / sqrt(2) = |Bo - Bo/2| / 2
+  EXPECT_NEAR(bo.bond_number_error, one.bond_number / 4.0, 1e-12);
+  EXPECT_EQ(one.bond_number_error, 0.0);
+
+  // a snapshot without a bottom layer fails the whole, naming it
+  auto high = bottom_set();
+  high.contacts.erase(high.contacts.begin(), high.contacts.begin() + 4);
+  const auto bad = global_bond_number(std::vector<ContactSet>{bottom_set(), high}, options);
+  EXPECT_EQ(bad.status, MeasureStatus::no_contacts);
+  EXPECT_NE(bad.reason.find("snapshot 1"), std::string::npos) << bad.reason;
+}
+
 // A region of the annulus 0.01 <= r <= 0.02 m, 0 <= z < 0.01 m, with two contacts of known
 // force, branch length and pull-off force.
 struct LocalCase {

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 
 namespace {
@@ -85,6 +86,33 @@ TEST_F(SbtoolCli, BondPrintsTheGlobalBondNumber)
   const auto j = nlohmann::json::parse(std::ifstream(path("bo.json")));
   EXPECT_NEAR(j["global"]["bond_number"].get<double>(), bo, 1e-9);
   EXPECT_EQ(j["local"].size(), 5u);
+}
+
+TEST_F(SbtoolCli, BondSkipsEarlySnapshots)
+{
+  // rot 0.5 rad/s, dt 1e-4 s: step 1000 is 0.05 rad, step 5000 0.25 rad
+  const auto dir = dir_ / "kc50";
+  write_block_run(dir, 0.05);
+  for (const std::string kind : {"particles", "contacts"}) {
+    std::ifstream in(dir / (kind + ".1000.dump"));
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    text.replace(text.find("TIMESTEP\n1000\n"), 14, "TIMESTEP\n5000\n");
+    splitbottom::test::write_text(dir / (kind + ".5000.dump"), text);
+  }
+  auto r = run("bond --run '" + dir.string() + "' --all --json '" + path("all.json") + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_CONTAINS(r.output, "2 steps 1000-5000");
+  const auto j = nlohmann::json::parse(std::ifstream(path("all.json")));
+  EXPECT_EQ(j["global"]["frames"].get<int>(), 2);
+  EXPECT_EQ(j["global"]["bond_number_error"].get<double>(), 0.0); // identical snapshots
+  r = run("bond --run '" + dir.string() + "' --all --skip-angle 0.1");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_CONTAINS(r.output, "(step 5000)");
+  r = run("bond --run '" + dir.string() + "' --all --skip-angle 0.3");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_CONTAINS(r.output, "no snapshot after 0.3 rad");
+  r = run("bond --run '" + dir.string() + "' --skip-angle 0.1"); // needs --all
+  EXPECT_EQ(r.exit_code, 2) << r.output;
 }
 
 TEST_F(SbtoolCli, BondExitCodes)

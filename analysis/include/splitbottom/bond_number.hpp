@@ -31,6 +31,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace splitbottom {
 
@@ -53,6 +54,8 @@ struct GlobalBondNumber {
   std::size_t n_contacts = 0;           // contacts in the layer
   double mean_force_N = 0.0;            // <f> in the layer
   double bond_number = 0.0;             // |f_m| / <f>
+  // Standard error of Bo from the spread of the per-snapshot values (0 for one snapshot).
+  double bond_number_error = 0.0;
 
   bool ok() const { return status == MeasureStatus::ok; }
 };
@@ -60,6 +63,12 @@ struct GlobalBondNumber {
 // Throws std::invalid_argument for a bad law or layer_diameters <= 0. Statuses: no_contacts (no
 // grains of size_type, or no contacts in the layer), non_positive_mean_force.
 GlobalBondNumber global_bond_number(const ContactSet &set, const GlobalBondOptions &options);
+
+// Bo of the snapshots pooled, with bond_number_error = s / sqrt(n) from the n per-snapshot values
+// (snapshots 0.1 rad of rotation apart are treated as independent). Statuses as above, of the
+// pooled set; a snapshot whose own Bo fails makes the whole fail with its reason.
+GlobalBondNumber global_bond_number(const std::vector<ContactSet> &snapshots,
+                                    const GlobalBondOptions &options);
 
 // Eq. (A3) in the consistent form above [N], <= 0; x = p / p_max is capped at 1.
 double analytical_pulloff_force_N(const LudingParameters &law, double p_over_p_max,
