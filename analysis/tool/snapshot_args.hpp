@@ -19,9 +19,9 @@ void add_snapshot_options(CLI::App &cmd, SnapshotArgs &args);
 struct LoadedRun {
   splitbottom::RunInfo info;
   splitbottom::LudingParameters law;
-  splitbottom::ContactSet set;                      // the snapshots pooled
+  splitbottom::ContactSet set;                    // the snapshots pooled
   std::vector<splitbottom::ContactSet> snapshots; // one per step used
-  std::string steps; // the steps used, for the summary
+  std::string steps;                              // the steps used, for the summary
 };
 
 // Throws std::runtime_error (exit 2) for a folder without dumps or run information, a step with
