@@ -63,11 +63,12 @@ std::string bond_summary(const GlobalBondNumber &g, const std::vector<LocalBondN
 {
   std::string s;
   if (g.ok())
-    s += fmt::format("global Bond number Bo = {:.4g} +- {:.2g}\n  f_m = {:.4g} N at delta^p_max = {:.4g} m "
-                     "(<a> = {:.4g} m over {} grains)\n  <f> = {:.4g} N over {} contacts with z < "
-                     "{:.4g} m, {} snapshot(s)\n",
-                     g.bond_number, g.bond_number_error, g.pulloff_force_N, g.plastic_limit_overlap_m, g.mean_radius_m,
-                     g.n_grains, g.mean_force_N, g.n_contacts, g.layer_top_m, g.frames);
+    s += fmt::format(
+        "global Bond number Bo = {:.4g} +- {:.2g}\n  f_m = {:.4g} N at delta^p_max = {:.4g} m "
+        "(<a> = {:.4g} m over {} grains)\n  <f> = {:.4g} N over {} contacts with z < "
+        "{:.4g} m, {} snapshot(s)\n",
+        g.bond_number, g.bond_number_error, g.pulloff_force_N, g.plastic_limit_overlap_m,
+        g.mean_radius_m, g.n_grains, g.mean_force_N, g.n_contacts, g.layer_top_m, g.frames);
   else
     s += "global Bond number: " + status_text(g.status, g.reason) + "\n";
   if (local.empty()) return s;
