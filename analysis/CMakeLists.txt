@@ -36,6 +36,7 @@ add_library(splitbottom_analysis STATIC
   src/run_snapshots.cpp
   src/snapshot_h5.cpp
   src/strain_rate_directions.cpp
+  src/sweep_table.cpp
   src/synthetic_profile.cpp
   src/unger_fit.cpp
 )
@@ -64,8 +65,10 @@ add_executable(sbtool
   tool/fields_command.cpp
   tool/fit_command.cpp
   tool/forces_command.cpp
+  tool/gnuplot.cpp
   tool/plot_command.cpp
   tool/synth_command.cpp
+  tool/table_command.cpp
 )
 target_link_libraries(sbtool PRIVATE splitbottom_analysis CLI11::CLI11 fmt::fmt)
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")

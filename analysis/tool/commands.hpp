@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace sbtool {
 
@@ -125,5 +126,13 @@ struct ForcesArgs {
 };
 CLI::App *add_forces_command(CLI::App &app, ForcesArgs &args);
 int run_forces(const ForcesArgs &args);
+
+struct TableArgs {
+  std::vector<std::string> folders;
+  std::string markdown_out, csv_out, plot_out;
+  std::string gnuplot = "gnuplot";
+};
+CLI::App *add_table_command(CLI::App &app, TableArgs &args);
+int run_table(const TableArgs &args);
 
 } // namespace sbtool

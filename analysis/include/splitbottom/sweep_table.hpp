@@ -1,0 +1,67 @@
+#pragma once
+
+// One row per run of a cohesion sweep: the paper's Table I (Bo, A1, A2, H, beta, z/H range, Wtop,
+// gamma) plus the band's position and width at the top fitted height, read back from the files
+// the analysis of each run wrote into its folder:
+//   fit.json    `sbtool fit --json`   (erf rows, Unger, Ries, H, Rs, z/H range)
+//   bond.json   `sbtool bond --json`  (global Bo with its error, <a>)
+//   scene.env   inputs/run-scene      (kc, scene, ranks and wall-clock costs)
+//   forces.json `sbtool forces --json` (optional: force statistics per layer inside the band)
+// A fit that failed leaves its entries empty and its status in the row; it never yields a number.
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace splitbottom {
+
+struct Measured {
+  double value = 0.0;
+  double error = 0.0; // one standard error
+};
+
+struct BandPoint {
+  double z_over_H = 0.0;
+  Measured Rc_m, W_m;
+};
+
+struct SweepRow {
+  std::string source; // the folder read
+  std::string scene;
+  double kc_N_per_m = 0.0;
+  double mean_diameter_m = 0.0; // 2 <a> of the mobile grains
+  double H_m = 0.0, Rs_m = 0.0;
+  double zmin_over_H = 0.0, zmax_over_H = 0.0; // the range the laws were fitted on
+  std::optional<Measured> bond_number;
+  std::string bond_status;
+  // erf fit of the highest fitted row ("the top surface"): amplitudes, centre and width
+  double top_z_over_H = 0.0;
+  std::optional<Measured> A1, A2, Rc_top_m, W_top_m;
+  std::optional<Measured> beta; // Unger
+  std::string unger_status;
+  std::optional<Measured> Wtop_m, gamma; // Ries
+  std::string ries_status;
+  std::vector<BandPoint> rows; // every row whose erf fit succeeded, bottom to top
+  // From forces.json, over its layers except the lowest (next to the glued bottom): the
+  // contact-weighted mean of <f> / <f>_Shaebani and of the attractive fraction, and the
+  // inverse-variance weighted mean of the tail parameters of the layers whose tail fit is ok.
+  std::size_t force_layers = 0; // layers used; 0 when there is no forces.json
+  double force_ratio_to_shaebani = 0.0;
+  double attractive_fraction = 0.0;
+  std::optional<Measured> tail_alpha, tail_f0;
+  // cost: ranks x wall-clock seconds of the shear stage (0 when scene.env does not say)
+  double shear_core_seconds = 0.0;
+};
+
+// Throws std::runtime_error naming the file and the entry for a missing or malformed file.
+SweepRow read_sweep_row(const std::filesystem::path &folder);
+
+// Rows sorted by kc. Lengths in the markdown table: H, Wtop in m (as the paper), Rs - Rc and W at
+// the top in mean diameters.
+std::string sweep_table_markdown(const std::vector<SweepRow> &rows);
+std::string sweep_table_csv(const std::vector<SweepRow> &rows);
+// The force statistics: kc, Bo, <f>/<f>_Shaebani, attractive fraction, tail alpha and f0.
+std::string force_table_markdown(const std::vector<SweepRow> &rows);
+
+} // namespace splitbottom

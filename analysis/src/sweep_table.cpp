@@ -1,0 +1,258 @@
+#include "splitbottom/sweep_table.hpp"
+
+#include "splitbottom/run_info.hpp"
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <stdexcept>
+
+namespace fs = std::filesystem;
+
+namespace splitbottom {
+namespace {
+
+nlohmann::json read_json(const fs::path &path)
+{
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(fmt::format("{}: cannot open", path.string()));
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception &e) {
+    throw std::runtime_error(fmt::format("{}: not JSON: {}", path.string(), e.what()));
+  }
+}
+
+// The entry `key` of `j` as a double; throws naming the file and the key.
+double number(const nlohmann::json &j, const std::string &key, const fs::path &file)
+{
+  if (!j.is_object() || !j.contains(key) || !j[key].is_number())
+    throw std::runtime_error(fmt::format("{}: no number '{}'", file.string(), key));
+  return j[key].get<double>();
+}
+
+std::string status_of(const nlohmann::json &fit, const fs::path &file, const std::string &what)
+{
+  if (!fit.is_object() || !fit.contains("status") || !fit["status"].is_string())
+    throw std::runtime_error(fmt::format("{}: {} has no status", file.string(), what));
+  return fit["status"].get<std::string>();
+}
+
+// parameters.<name>.{value, error} of an ok fit, else nothing.
+std::optional<Measured> parameter(const nlohmann::json &fit, const std::string &name,
+                                  const fs::path &file)
+{
+  if (!fit.is_object() || fit.value("status", "") != "ok") return std::nullopt;
+  if (!fit.contains("parameters") || !fit["parameters"].contains(name))
+    throw std::runtime_error(fmt::format("{}: an ok fit without parameter '{}'", file.string(), name));
+  const auto &p = fit["parameters"][name];
+  return Measured{number(p, "value", file), number(p, "error", file)};
+}
+
+std::string pm(const std::optional<Measured> &m, double scale = 1.0)
+{
+  if (!m) return "—";
+  return fmt::format("{:.4g} ± {:.2g}", m->value * scale, m->error * scale);
+}
+
+std::string csv_pair(const std::optional<Measured> &m, double scale = 1.0)
+{
+  if (!m) return ",";
+  return fmt::format("{:.10g},{:.6g}", m->value * scale, m->error * scale);
+}
+
+std::vector<SweepRow> by_kc(std::vector<SweepRow> rows)
+{
+  std::stable_sort(rows.begin(), rows.end(), [](const SweepRow &a, const SweepRow &b) {
+    return a.kc_N_per_m < b.kc_N_per_m;
+  });
+  return rows;
+}
+
+// (Rs - Rc) at the top in mean diameters, error that of Rc.
+std::optional<Measured> shift_in_diameters(const SweepRow &r)
+{
+  if (!r.Rc_top_m || !(r.mean_diameter_m > 0.0)) return std::nullopt;
+  return Measured{(r.Rs_m - r.Rc_top_m->value) / r.mean_diameter_m,
+                  r.Rc_top_m->error / r.mean_diameter_m};
+}
+
+std::optional<Measured> width_in_diameters(const SweepRow &r)
+{
+  if (!r.W_top_m || !(r.mean_diameter_m > 0.0)) return std::nullopt;
+  return Measured{r.W_top_m->value / r.mean_diameter_m, r.W_top_m->error / r.mean_diameter_m};
+}
+
+// Inverse-variance weighted mean.
+struct WeightedMean {
+  double sum = 0.0, weight = 0.0;
+  void add(const Measured &m)
+  {
+    if (!(m.error > 0.0)) return;
+    sum += m.value / (m.error * m.error);
+    weight += 1.0 / (m.error * m.error);
+  }
+  std::optional<Measured> result() const
+  {
+    if (!(weight > 0.0)) return std::nullopt;
+    return Measured{sum / weight, 1.0 / std::sqrt(weight)};
+  }
+};
+
+void read_forces(const fs::path &file, SweepRow &row)
+{
+  const auto layers = read_json(file);
+  if (!layers.is_array())
+    throw std::runtime_error(fmt::format("{}: not a list of layers", file.string()));
+  double contacts = 0.0, ratio = 0.0, attractive = 0.0;
+  WeightedMean alpha, f0;
+  for (std::size_t i = 1; i < layers.size(); ++i) {
+    const auto &l = layers[i];
+    if (status_of(l, file, "a layer") != "ok") continue;
+    const double n = number(l, "n_contacts", file);
+    ratio += n * number(l, "mean_force_N", file) / number(l, "shaebani_mean_force_N", file);
+    attractive += n * number(l, "fraction_attractive", file);
+    contacts += n;
+    ++row.force_layers;
+    if (l.contains("tail")) {
+      if (const auto a = parameter(l["tail"], "alpha", file)) alpha.add(*a);
+      if (const auto f = parameter(l["tail"], "f0", file)) f0.add(*f);
+    }
+  }
+  if (contacts > 0.0) {
+    row.force_ratio_to_shaebani = ratio / contacts;
+    row.attractive_fraction = attractive / contacts;
+  }
+  row.tail_alpha = alpha.result();
+  row.tail_f0 = f0.result();
+}
+
+} // namespace
+
+SweepRow read_sweep_row(const fs::path &folder)
+{
+  SweepRow row;
+  row.source = folder.string();
+
+  const auto env = read_scene_env(folder / "scene.env");
+  const auto kc = env.find("kc");
+  if (!kc) throw std::runtime_error(fmt::format("{}: no kc", env.source));
+  try {
+    row.kc_N_per_m = std::stod(*kc);
+  } catch (const std::exception &) {
+    throw std::runtime_error(fmt::format("{}: kc = '{}' is not a number", env.source, *kc));
+  }
+  row.scene = env.find("scene").value_or("");
+  if (const auto np = env.find("np"), wall = env.find("shear_wall_seconds"); np && wall) {
+    try {
+      row.shear_core_seconds = std::stod(*np) * std::stod(*wall);
+    } catch (const std::exception &) {
+      throw std::runtime_error(
+          fmt::format("{}: np = '{}' or shear_wall_seconds = '{}' is not a number", env.source,
+                      *np, *wall));
+    }
+  }
+
+  const fs::path fit_file = folder / "fit.json";
+  const auto fit = read_json(fit_file);
+  row.H_m = number(fit, "H_m", fit_file);
+  row.Rs_m = number(fit, "Rs_m", fit_file);
+  if (!fit.contains("z_over_H_range") || !fit["z_over_H_range"].is_array() ||
+      fit["z_over_H_range"].size() != 2)
+    throw std::runtime_error(fmt::format("{}: no z_over_H_range [min, max]", fit_file.string()));
+  row.zmin_over_H = fit["z_over_H_range"][0].get<double>();
+  row.zmax_over_H = fit["z_over_H_range"][1].get<double>();
+  if (!fit.contains("rows") || !fit["rows"].is_array())
+    throw std::runtime_error(fmt::format("{}: no rows", fit_file.string()));
+  for (const auto &r : fit["rows"]) {
+    if (status_of(r, fit_file, "a row") != "ok") continue;
+    BandPoint p;
+    p.z_over_H = number(r, "z_over_H", fit_file);
+    p.Rc_m = *parameter(r, "Rc", fit_file);
+    p.W_m = *parameter(r, "W", fit_file);
+    row.rows.push_back(p);
+    if (!row.A1 || p.z_over_H > row.top_z_over_H) {
+      row.top_z_over_H = p.z_over_H;
+      row.A1 = parameter(r, "A1", fit_file);
+      row.A2 = parameter(r, "A2", fit_file);
+      row.Rc_top_m = p.Rc_m;
+      row.W_top_m = p.W_m;
+    }
+  }
+  std::sort(row.rows.begin(), row.rows.end(),
+            [](const BandPoint &a, const BandPoint &b) { return a.z_over_H < b.z_over_H; });
+  row.unger_status = status_of(fit.value("unger", nlohmann::json{}), fit_file, "unger");
+  row.beta = parameter(fit["unger"], "beta", fit_file);
+  row.ries_status = status_of(fit.value("ries", nlohmann::json{}), fit_file, "ries");
+  row.Wtop_m = parameter(fit["ries"], "Wtop", fit_file);
+  row.gamma = parameter(fit["ries"], "gamma", fit_file);
+
+  const fs::path bond_file = folder / "bond.json";
+  const auto bond = read_json(bond_file);
+  if (!bond.contains("global"))
+    throw std::runtime_error(fmt::format("{}: no global Bond number", bond_file.string()));
+  const auto &g = bond["global"];
+  row.bond_status = status_of(g, bond_file, "the global Bond number");
+  if (row.bond_status == "ok") {
+    row.bond_number =
+        Measured{number(g, "bond_number", bond_file), g.value("bond_number_error", 0.0)};
+    row.mean_diameter_m = 2.0 * number(g, "mean_radius_m", bond_file);
+  }
+  const fs::path forces_file = folder / "forces.json";
+  if (fs::exists(forces_file)) read_forces(forces_file, row);
+  return row;
+}
+
+std::string sweep_table_markdown(const std::vector<SweepRow> &rows)
+{
+  std::string s = "| kc (N/m) | Bo | A1 | A2 | H (m) | beta | z/H range | Wtop (m) | gamma | "
+                  "(Rs - Rc)/d top | W/d top | shear (core s) |\n";
+  s += "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto &r : by_kc(rows))
+    s += fmt::format("| {:g} | {} | {} | {} | {:.4f} | {} | {:g}-{:g} | {} | {} | {} | {} | {:.0f} "
+                     "|\n",
+                     r.kc_N_per_m, r.bond_number ? pm(r.bond_number) : r.bond_status, pm(r.A1),
+                     pm(r.A2), r.H_m, r.beta ? pm(r.beta) : r.unger_status, r.zmin_over_H,
+                     r.zmax_over_H, r.Wtop_m ? pm(r.Wtop_m) : r.ries_status,
+                     r.gamma ? pm(r.gamma) : r.ries_status, pm(shift_in_diameters(r)),
+                     pm(width_in_diameters(r)), r.shear_core_seconds);
+  return s;
+}
+
+std::string force_table_markdown(const std::vector<SweepRow> &rows)
+{
+  std::string s = "| kc (N/m) | Bo | layers | <f>/<f>_Shaebani | attractive contacts | alpha | f0 |\n";
+  s += "|---|---|---|---|---|---|---|\n";
+  for (const auto &r : by_kc(rows)) {
+    if (r.force_layers == 0) continue;
+    s += fmt::format("| {:g} | {} | {} | {:.3f} | {:.2f} % | {} | {} |\n", r.kc_N_per_m,
+                     r.bond_number ? pm(r.bond_number) : r.bond_status, r.force_layers,
+                     r.force_ratio_to_shaebani, 100.0 * r.attractive_fraction, pm(r.tail_alpha),
+                     pm(r.tail_f0));
+  }
+  return s;
+}
+
+std::string sweep_table_csv(const std::vector<SweepRow> &rows)
+{
+  std::string s = "kc_N_per_m,Bo,Bo_err,A1,A1_err,A2,A2_err,H_m,Rs_m,d_m,zmin_over_H,zmax_over_H,"
+                  "beta,beta_err,Wtop_m,Wtop_err_m,gamma,gamma_err,top_z_over_H,Rc_top_m,"
+                  "Rc_top_err_m,W_top_m,W_top_err_m,unger_status,ries_status,bond_status,"
+                  "shear_core_seconds,force_layers,force_ratio_to_shaebani,attractive_fraction,alpha,"
+                  "alpha_err,f0,f0_err,source\n";
+  for (const auto &r : by_kc(rows))
+    s += fmt::format("{:g},{},{},{},{:.10g},{:.10g},{:.10g},{:g},{:g},{},{},{},{:.6g},{},{},{},{},{},"
+                     "{:.1f},{},{:.6g},{:.6g},{},{},{}\n",
+                     r.kc_N_per_m, csv_pair(r.bond_number), csv_pair(r.A1), csv_pair(r.A2), r.H_m,
+                     r.Rs_m, r.mean_diameter_m, r.zmin_over_H, r.zmax_over_H, csv_pair(r.beta),
+                     csv_pair(r.Wtop_m), csv_pair(r.gamma), r.top_z_over_H, csv_pair(r.Rc_top_m),
+                     csv_pair(r.W_top_m), r.unger_status, r.ries_status, r.bond_status,
+                     r.shear_core_seconds, r.force_layers, r.force_ratio_to_shaebani,
+                     r.attractive_fraction, csv_pair(r.tail_alpha), csv_pair(r.tail_f0), r.source);
+  return s;
+}
+
+} // namespace splitbottom

@@ -1,0 +1,43 @@
+#!/usr/bin/env bash
+# An interrupted shear continues from its last restart file: run the tiny scene in two segments
+# (--var segment_angle) and compare with the same run in one go.
+#
+#   resume-tiny-scene.sh <inputs/run-scene> <folder with packings/ of the tiny scene> <work folder>
+set -euo pipefail
+run_scene=$1 packings=$2/packings work=$3
+rm -rf "$work"
+mkdir -p "$work/one" "$work/two"
+cp -r "$packings" "$work/one/" && cp -r "$packings" "$work/two/"
+knobs=(--scene tiny --kc 10 --np 1 --var angle=0.05 --var restart_every=0.025
+  --var snapshot_every=0.025)
+fail() { echo "FAIL: $*" >&2; exit 1; }
+
+"$run_scene" "${knobs[@]}" --out "$work/one" >"$work/one.txt" 2>&1 || { cat "$work/one.txt"; fail "reference run"; }
+status=0
+"$run_scene" "${knobs[@]}" --var segment_angle=0.025 --out "$work/two" >"$work/two-1.txt" 2>&1 || status=$?
+[[ $status -eq 3 ]] || { cat "$work/two-1.txt"; fail "first segment exited $status, not 3 (unfinished)"; }
+[[ ! -e $work/two/tiny/kc10 ]] || fail "an unfinished run was moved into place"
+partial=$(ls -d "$work"/two/tiny/.kc10-*.partial)
+ls "$partial"/shear.*.restart >/dev/null || fail "no restart file in $partial"
+"$run_scene" "${knobs[@]}" --var segment_angle=0.025 --out "$work/two" >"$work/two-2.txt" 2>&1 ||
+  { cat "$work/two-2.txt"; fail "second segment"; }
+grep -q 'continuing the tiny run with kc = 10 from step' "$work/two-2.txt" || fail "did not continue"
+a=$work/one/tiny/kc10 b=$work/two/tiny/kc10
+grep -qx 'shear_segments=2' "$b/scene.env" || fail "scene.env does not count two segments"
+[[ ! -e $partial ]] || fail "the partial folder was left behind"
+ls "$b"/shear.*.restart >/dev/null 2>&1 && fail "intermediate restart files were left behind"
+
+# the state at the step where the run was cut is the same, bit for bit
+step=$(ls "$b" | sed -n 's/^log\.\([1-9][0-9]*\)\.lammps$/\1/p')
+[[ -n $step ]] || fail "no log of the continued segment"
+cmp "$a/particles.$step.dump" "$b/particles.$step.dump" || fail "particles differ at step $step"
+# the velocity profiles have the same blocks, in time order, once each
+blocks() { awk 'NR > 3 && NF == 3 { print $1 }' "$1/omega_rz.txt"; }
+[[ $(blocks "$a") == "$(blocks "$b")" ]] || fail "profile blocks differ: $(blocks "$a" | xargs) vs $(blocks "$b" | xargs)"
+[[ $(blocks "$b" | sort -n -u | wc -l) -eq $(blocks "$b" | wc -l) ]] || fail "repeated profile blocks"
+[[ $(blocks "$b" | wc -l) -ge 2 ]] || fail "too few profile blocks"
+# no grain lost, the last snapshot is at the end of the run
+last=$(ls "$a" | sed -n 's/^particles\.\([0-9]*\)\.dump$/\1/p' | sort -n | tail -n 1)
+n() { sed -n '4p' "$1/particles.$last.dump"; }
+[[ $(n "$a") -eq $(n "$b") ]] || fail "atom counts differ at step $last"
+echo "resumed at step $step; $(blocks "$b" | wc -l) profile blocks as in one go; $(n "$b") grains"
