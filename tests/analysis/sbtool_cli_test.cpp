@@ -4,6 +4,8 @@
 #include "dump_file_support.hpp"
 #include "sbtool_cli_support.hpp"
 
+#include "test_expectations.hpp"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -13,6 +15,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <sstream>
 #include <string>
@@ -59,6 +62,63 @@ TEST_F(SbtoolCli, SynthThenFitRecoversBeta)
   EXPECT_LT(std::abs(beta - 2.3), 3.0 * err);
   EXPECT_EQ(j.at("ries").at("status"), "ok");
   EXPECT_TRUE(fs::exists(csv));
+}
+
+TEST_F(SbtoolCli, TableCollectsFittedRuns)
+{
+  // two "runs" of a sweep: synthetic profiles with beta 2.5 and 2.2, fitted by sbtool fit
+  for (const auto &[kc, beta] : {std::pair{"0", "2.5"}, {"100", "2.2"}}) {
+    const auto dir = dir_ / (std::string("kc") + kc);
+    fs::create_directories(dir);
+    const auto profile = (dir / "profile.csv").string();
+    ASSERT_EQ(run(std::string("synth --beta ") + beta + " --out '" + profile + "'").exit_code, 0);
+    ASSERT_EQ(run("fit --profile '" + profile + "' " + kGeometry + " --json '" +
+                  (dir / "fit.json").string() + "'")
+                  .exit_code,
+              0);
+    std::ofstream(dir / "scene.env") << "scene=half\nkc=" << kc << "\nnp=2\n";
+    std::ofstream(dir / "bond.json")
+        << R"({"global": {"status": "ok", "bond_number": )" << (kc[0] == '0' ? "0" : "2.5")
+        << R"(, "bond_number_error": 0.1, "mean_radius_m": 0.0011}})";
+  }
+  // given in the other order: the table sorts by kc
+  auto r = run("table --in '" + path("kc100") + "' --in '" + path("kc0") + "' --markdown '" +
+               path("table.md") + "' --csv '" + path("table.csv") + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::ifstream in(path("table.md"));
+  const std::string md((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto row0 = md.find("| 0 | 0 ± 0.1 |"), row100 = md.find("| 100 | 2.5 ± 0.1 |");
+  ASSERT_NE(row0, std::string::npos) << md;
+  ASSERT_NE(row100, std::string::npos) << md;
+  EXPECT_LT(row0, row100);
+  // beta, the 13th column of the CSV, recovered in each row
+  std::ifstream csv(path("table.csv"));
+  std::vector<double> betas;
+  std::string line;
+  std::getline(csv, line); // header
+  while (std::getline(csv, line)) {
+    std::istringstream fields(line);
+    std::string field;
+    for (int k = 0; k < 13; ++k) std::getline(fields, field, ',');
+    betas.push_back(std::stod(field));
+  }
+  ASSERT_EQ(betas.size(), 2u);
+  EXPECT_NEAR(betas[0], 2.5, 0.05);
+  EXPECT_NEAR(betas[1], 2.2, 0.05);
+
+  // a failed Unger fit: the table is written, the exit code says so
+  std::ofstream(dir_ / "kc100" / "fit.json")
+      << R"({"H_m": 0.0365, "Rs_m": 0.085, "z_over_H_range": [0.1, 1], "rows": [],
+             "unger": {"status": "too_few_points"}, "ries": {"status": "too_few_points"}})";
+  r = run("table --in '" + path("kc100") + "'");
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_CONTAINS(r.output, "too_few_points");
+  r = run("table --in '" + path("nowhere") + "'");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  fs::remove(dir_ / "kc0" / "bond.json");
+  r = run("table --in '" + path("kc0") + "'");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_CONTAINS(r.output, "bond.json: cannot open");
 }
 
 TEST_F(SbtoolCli, MissingProfileIsBadInput)

@@ -1,0 +1,149 @@
+// The sweep table reads back what `sbtool fit`, `bond` and `forces` and inputs/run-scene wrote.
+
+#include "splitbottom/sweep_table.hpp"
+
+#include "test_expectations.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <stdexcept>
+#include <string>
+
+namespace {
+
+using namespace splitbottom;
+
+class SweepFolder : public test::TempFolderTest {
+ protected:
+  SweepFolder() : TempFolderTest("splitbottom_sweep_") {}
+
+  void write(const std::string &name, const std::string &text) const
+  {
+    std::ofstream(dir_ / name) << text;
+  }
+
+  // Two ok rows (z/H 0.5 and 0.8), a failed one above; Unger and Ries ok; Bo ok.
+  void write_ok_run() const
+  {
+    write("scene.env", "scene=half\nkc=50\nnp=2\nscale=0.5\nshear_wall_seconds=100\n");
+    write("fit.json", R"({"H_m": 0.0185, "Rs_m": 0.0425, "z_over_H_range": [0.1, 0.9],
+      "rows": [
+        {"status": "ok", "z_over_H": 0.8, "parameters": {"A1": {"value": 0.51, "error": 0.002},
+          "A2": {"value": 0.49, "error": 0.003}, "Rc": {"value": 0.0395, "error": 1e-4},
+          "W": {"value": 0.0077, "error": 2e-4}}},
+        {"status": "ok", "z_over_H": 0.5, "parameters": {"A1": {"value": 0.6, "error": 0.01},
+          "A2": {"value": 0.4, "error": 0.01}, "Rc": {"value": 0.041, "error": 1e-4},
+          "W": {"value": 0.006, "error": 2e-4}}},
+        {"status": "band_at_wall", "reason": "too close", "z_over_H": 0.9}],
+      "unger": {"status": "ok", "parameters": {"beta": {"value": 2.5, "error": 0.1}}},
+      "ries": {"status": "ok", "parameters": {"Wtop": {"value": 0.0078, "error": 1e-4},
+                                              "gamma": {"value": 0.6, "error": 0.05}}}})");
+    write("bond.json", R"({"global": {"status": "ok", "bond_number": 1.2,
+      "bond_number_error": 0.05, "mean_radius_m": 0.00125}, "local": []})");
+  }
+};
+
+TEST_F(SweepFolder, ReadsTheTableIRow)
+{
+  write_ok_run();
+  const auto row = read_sweep_row(dir_);
+  EXPECT_EQ(row.kc_N_per_m, 50.0);
+  EXPECT_EQ(row.scene, "half");
+  EXPECT_DOUBLE_EQ(row.shear_core_seconds, 200.0);
+  EXPECT_DOUBLE_EQ(row.mean_diameter_m, 0.0025);
+  ASSERT_TRUE(row.bond_number && row.beta && row.Wtop_m && row.gamma && row.A1 && row.A2);
+  EXPECT_DOUBLE_EQ(row.bond_number->error, 0.05);
+  EXPECT_DOUBLE_EQ(row.beta->value, 2.5);
+  // the top is the highest row that fitted, wherever it sits in the file
+  EXPECT_DOUBLE_EQ(row.top_z_over_H, 0.8);
+  EXPECT_DOUBLE_EQ(row.A1->value, 0.51);
+  EXPECT_DOUBLE_EQ(row.A2->error, 0.003);
+  ASSERT_EQ(row.rows.size(), 2u);
+  EXPECT_DOUBLE_EQ(row.rows.front().z_over_H, 0.5); // sorted bottom to top
+
+  const auto md = sweep_table_markdown({row});
+  EXPECT_CONTAINS(md, "| 50 | 1.2 ± 0.05 | 0.51 ± 0.002 | 0.49 ± 0.003 | 0.0185 | 2.5 ± 0.1 | "
+                      "0.1-0.9 | 0.0078 ± 0.0001 | 0.6 ± 0.05 |");
+  // (Rs - Rc)/d = (0.0425 - 0.0395)/0.0025 = 1.2, W/d = 0.0077/0.0025 = 3.08
+  EXPECT_CONTAINS(md, "| 1.2 ± 0.04 | 3.08 ± 0.08 | 200 |");
+  const auto csv = sweep_table_csv({row});
+  EXPECT_CONTAINS(csv, "\n50,1.2,0.05,0.51,0.002,0.49,0.003,0.0185,0.0425,0.0025,0.1,0.9,2.5,0.1,");
+}
+
+TEST_F(SweepFolder, FailedFitsGiveTheirStatusNotNumbers)
+{
+  write_ok_run();
+  write("fit.json", R"({"H_m": 0.0185, "Rs_m": 0.0425, "z_over_H_range": [0.1, 0.6],
+    "rows": [], "unger": {"status": "too_few_points", "reason": "no rows"},
+    "ries": {"status": "too_few_points", "reason": "no rows"}})");
+  write("bond.json", R"({"global": {"status": "no_contacts", "reason": "empty"}})");
+  const auto row = read_sweep_row(dir_);
+  EXPECT_FALSE(row.beta || row.gamma || row.A1 || row.bond_number);
+  EXPECT_EQ(row.unger_status, "too_few_points");
+  const auto md = sweep_table_markdown({row});
+  EXPECT_CONTAINS(md, "| 50 | no_contacts | — | — | 0.0185 | too_few_points | 0.1-0.6 |");
+  EXPECT_EQ(md.find("nan"), std::string::npos) << md;
+  EXPECT_CONTAINS(sweep_table_csv({row}), "\n50,,,,,,,0.0185,");
+}
+
+TEST_F(SweepFolder, ForceSummarySkipsTheLowestLayer)
+{
+  write_ok_run();
+  auto layer = [](int n, double f, double shaebani, double attractive, double alpha,
+                  double alpha_err) {
+    return "{\"status\": \"ok\", \"n_contacts\": " + std::to_string(n) +
+           ", \"mean_force_N\": " + std::to_string(f) +
+           ", \"shaebani_mean_force_N\": " + std::to_string(shaebani) +
+           ", \"fraction_attractive\": " + std::to_string(attractive) +
+           ", \"tail\": {\"status\": \"ok\", \"parameters\": {\"alpha\": {\"value\": " +
+           std::to_string(alpha) + ", \"error\": " + std::to_string(alpha_err) +
+           "}, \"f0\": {\"value\": 1.2, \"error\": 0.1}}}}";
+  };
+  // the bottom layer (ratio 2) is left out; then ratios 1 (100 contacts) and 0.5 (300)
+  write("forces.json", "[" + layer(50, 2.0, 1.0, 0.5, 9.0, 0.1) + "," +
+                           layer(100, 1.0, 1.0, 0.1, 1.0, 0.1) + "," +
+                           layer(300, 0.5, 1.0, 0.0, 2.0, 0.2) + "]");
+  const auto row = read_sweep_row(dir_);
+  EXPECT_EQ(row.force_layers, 2u);
+  EXPECT_DOUBLE_EQ(row.force_ratio_to_shaebani, (100 * 1.0 + 300 * 0.5) / 400.0);
+  EXPECT_DOUBLE_EQ(row.attractive_fraction, 10.0 / 400.0);
+  ASSERT_TRUE(row.tail_alpha);
+  // inverse-variance weights 100 and 25
+  EXPECT_NEAR(row.tail_alpha->value, (100 * 1.0 + 25 * 2.0) / 125.0, 1e-12);
+  EXPECT_NEAR(row.tail_alpha->error, 1.0 / std::sqrt(125.0), 1e-12);
+  EXPECT_CONTAINS(force_table_markdown({row}), "| 50 | 1.2 ± 0.05 | 2 | 0.625 | 2.50 % |");
+}
+
+TEST_F(SweepFolder, MissingOrMalformedFilesAreNamed)
+{
+  write_ok_run();
+  std::filesystem::remove(dir_ / "bond.json");
+  try {
+    read_sweep_row(dir_);
+    FAIL() << "no error for a missing bond.json";
+  } catch (const std::runtime_error &e) {
+    EXPECT_CONTAINS(e.what(), "bond.json: cannot open");
+  }
+  write_ok_run();
+  write("fit.json", R"({"Rs_m": 0.0425})");
+  try {
+    read_sweep_row(dir_);
+    FAIL() << "no error for a fit.json without H";
+  } catch (const std::runtime_error &e) {
+    EXPECT_CONTAINS(e.what(), "fit.json: no number 'H_m'");
+  }
+  write("fit.json", "{\"H_m\": 0.0");
+  EXPECT_THROW(read_sweep_row(dir_), std::runtime_error);
+  write_ok_run();
+  write("scene.env", "scene=half\nkc=fifty\n");
+  try {
+    read_sweep_row(dir_);
+    FAIL() << "no error for kc = fifty";
+  } catch (const std::runtime_error &e) {
+    EXPECT_CONTAINS(e.what(), "kc = 'fifty' is not a number");
+  }
+}
+
+} // namespace
