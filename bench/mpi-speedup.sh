@@ -1,0 +1,62 @@
+#!/usr/bin/env bash
+# MPI speed-up of the shear stage: the same sheared cell on 1 and on 2 ranks, interleaved.
+#
+#   bench/mpi-speedup.sh [--scene half] [--kc 0] [--angle 0.05] [--rounds 2] [--ranks "1 2"]
+#                        [--packings DIR]
+#
+# Times LAMMPS's loop (the "Loop time" line) of a shear of `angle` rad from the scene's packing
+# (made by inputs/run-scene in DIR/packings, default out/campaign, so that it is the sweep's).
+# Rounds interleave the rank counts, so that a busy machine slows them alike; the median round
+# counts. Writes bench/results/mpi-speedup-<scene>.txt.
+set -euo pipefail
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
+root=$(cd "$here/.." && pwd)
+build=${SPLITBOTTOM_BUILD_DIR:-$root/build}
+scene=half kc=0 angle=0.05 rounds=2 ranks="1 2" packings=$root/out/campaign
+while [[ $# -gt 0 ]]; do
+  case $1 in
+    --scene) scene=$2; shift 2 ;; --kc) kc=$2; shift 2 ;; --angle) angle=$2; shift 2 ;;
+    --rounds) rounds=$2; shift 2 ;; --ranks) ranks=$2; shift 2 ;; --packings) packings=$2; shift 2 ;;
+    *) echo "mpi-speedup: unknown argument '$1'" >&2; exit 2 ;;
+  esac
+done
+case $scene in tiny) scale=0.25 ;; small) scale=0.3333 ;; half) scale=0.5 ;; paper) scale=1.0 ;;
+  *) echo "mpi-speedup: unknown scene '$scene'" >&2; exit 2 ;; esac
+lroot=$(sed -n 's/^LAMMPS_ROOT:PATH=//p' "$build/CMakeCache.txt")
+LMP=${LMP:-$lroot/bin/lmp}
+export LAMMPS_PLUGIN_PATH=${LAMMPS_PLUGIN_PATH:-$build/plugins}
+packing=$("$root/inputs/run-scene" --scene "$scene" --out "$packings" --fill-only)
+work=$root/out/mpi-speedup
+mkdir -p "$work"
+
+declare -A times
+for round in $(seq 1 "$rounds"); do
+  for n in $ranks; do
+    mpi=(); [[ $n -eq 1 ]] || mpi=(mpirun -np "$n" --allow-run-as-root)
+    dir=$work/$scene-np$n-round$round
+    rm -rf "$dir" && mkdir -p "$dir"
+    (cd "$dir" && "${mpi[@]}" "$LMP" -nocite -in "$root/inputs/split-bottom/in.shear" \
+      -var deckdir "$root/inputs/split-bottom" -var scale "$scale" -var speedup 4 \
+      -var packing "$packing" -var kc "$kc" -var angle "$angle" -var profile_every "$angle" \
+      -var snapshot_every 100 -var restart_every 0 >screen.txt 2>&1) ||
+      { tail -n 5 "$dir/screen.txt" >&2; echo "mpi-speedup: the run on $n ranks failed" >&2; exit 1; }
+    t=$(sed -n 's/^Loop time of \([0-9.eE+-]*\) on .*/\1/p' "$dir/screen.txt" | tail -n 1)
+    echo "round $round, $n rank(s): loop $t s" >&2
+    times[$n]+="$t "
+  done
+done
+median() { tr ' ' '\n' | sed '/^$/d' | sort -g | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'; }
+first=${ranks%% *}
+base=$(echo "${times[$first]}" | median)
+report=$root/bench/results/mpi-speedup-$scene.txt
+{
+  echo "# bench/mpi-speedup.sh --scene $scene --kc $kc --angle $angle --rounds $rounds --ranks \"$ranks\""
+  echo "# $(grep -m1 '^GRAINS' "$work/$scene-np$first-round1/screen.txt"), $(grep -m1 -o '[0-9]* steps for' "$work/$scene-np$first-round1/screen.txt")"
+  printf '%6s %14s %24s %10s %11s\n' ranks "median loop s" "all rounds s" speed-up efficiency
+  for n in $ranks; do
+    m=$(echo "${times[$n]}" | median)
+    printf '%6s %14s %24s %10s %11s\n' "$n" "$m" "$(echo ${times[$n]} | tr ' ' ',')" \
+      "$(awk -v a="$base" -v b="$m" 'BEGIN { printf "%.2f", a / b }')" \
+      "$(awk -v a="$base" -v b="$m" -v n="$n" -v f="$first" 'BEGIN { printf "%.2f", a / b * f / n }')"
+  done
+} | tee "$report"
