@@ -9,10 +9,8 @@
 # restart file); a run's analysis is redone only when the run is newer than it. A failed run is
 # reported and the sweep goes on with the next kc. All kc share one packing.
 #
-# Per run, into RESULTS/kc<kc>/ (small files, meant to be committed):
-#   scene.env (the run's knobs and costs), fields.json, profile.csv (sbtool fields), fit.json,
-#   band.csv (sbtool fit), bond.json (sbtool bond), forces.json (sbtool forces, inside the band),
-#   bands.png (Rc(z), W(z) with the Unger and Ries fits)
+# Per run, into RESULTS/kc<kc>/ (small files, meant to be committed): what bench/analyse-run.sh
+# writes (the run's scene.env, the fields, the fits, the Bond numbers, force statistics, a plot)
 # and for the sweep: RESULTS/table.md, table.csv, sweep.png (sbtool table), command.txt.
 # Defaults: --runs out/campaign (large dumps, not committed), --results bench/results/campaign-<scene>.
 # Exit status: 0 when every run and fit succeeded, 1 when some failed (see the table), 2 for bad usage.
@@ -40,7 +38,7 @@ while [[ $# -gt 0 ]]; do
     --zmin) zmin=${2:?}; shift 2 ;;
     --zmax) zmax=${2:?}; shift 2 ;;
     --var) vars+=(--var "${2:?}"); shift 2 ;;
-    -h|--help) sed -n '2,19p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,18p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) die "unknown argument '$1' (see --help)" ;;
   esac
 done
@@ -58,9 +56,17 @@ for kc in $kcs; do
   run=$runs/$scene/kc$kc
   if [[ -f $run/scene.env ]]; then
     echo "campaign: kc = $kc: run done ($run)" >&2
-  elif ! "$ROOT/inputs/run-scene" --scene "$scene" --kc "$kc" --np "$np" --out "$runs" "${vars[@]}" >/dev/null; then
-    failed+=("kc=$kc: run failed")
-    continue
+  else
+    rc=0
+    "$ROOT/inputs/run-scene" --scene "$scene" --kc "$kc" --np "$np" --out "$runs" "${vars[@]}" \
+      >/dev/null || rc=$?
+    if [[ $rc -eq 3 ]]; then
+      failed+=("kc=$kc: unfinished (segment_angle); run the same command to continue")
+      continue
+    elif [[ $rc -ne 0 ]]; then
+      failed+=("kc=$kc: run failed (running the same command continues it from its last restart)")
+      continue
+    fi
   fi
 
   dest=$results/kc$kc
@@ -69,37 +75,14 @@ for kc in $kcs; do
     continue
   fi
   echo "campaign: kc = $kc: analysing" >&2
-  tmp=$(mktemp -d "$results/.kc$kc-XXXXXX")
-  # the packing's path names this machine's folders: keep its name only
-  sed 's|^packing=.*/|packing=|' "$run/scene.env" >"$tmp/scene.env"
-  scale=$(sed -n 's/^scale=//p' "$run/scene.env")
-  Rs=$(awk -v s="$scale" 'BEGIN {printf "%.10g", 0.085 * s}')
   status=0
-  "$sbtool" fields --run "$run" --skip-angle "$skip_angle" --out "$tmp/profile.csv" \
-    --json "$tmp/fields.json" >"$tmp/fields.txt" || status=$?
-  if [[ $status -eq 0 ]]; then
-    "$sbtool" fit --profile "$tmp/profile.csv" --H auto --fields "$tmp/fields.json" --Rs "$Rs" \
-      --zmin "$zmin" --zmax "$zmax" --csv "$tmp/band.csv" --json "$tmp/fit.json" >"$tmp/fit.txt" ||
-      status=$?
-  fi
-  if [[ $status -le 1 ]]; then
-    "$sbtool" bond --run "$run" --all --skip-angle "$skip_angle" --json "$tmp/bond.json" \
-      >"$tmp/bond.txt" || status=$((status > 1 ? status : $?))
-    H=$(sed -n 's/.*"H_m": *\([-0-9.eE+]*\).*/\1/p' "$tmp/fields.json" | head -n 1)
-    "$sbtool" forces --run "$run" --all --skip-angle "$skip_angle" --fit "$tmp/fit.json" \
-      --select inside --json "$tmp/forces.json" >"$tmp/forces.txt" || true
-    "$sbtool" plot --profile "$tmp/profile.csv" --H "$H" --Rs "$Rs" --zmin "$zmin" --zmax "$zmax" \
-      --what bands --out "$tmp/bands.png" >/dev/null || true
-  fi
-  if [[ $status -gt 1 || ! -f $tmp/fit.json ]]; then
-    cat "$tmp"/*.txt >&2 || true
-    rm -rf "$tmp"
-    failed+=("kc=$kc: analysis failed")
-    continue
-  fi
-  [[ $status -eq 0 ]] || failed+=("kc=$kc: a fit failed (see $dest/fit.txt)")
-  rm -rf "$dest"
-  mv "$tmp" "$dest"
+  SBTOOL=$sbtool "$ROOT/bench/analyse-run.sh" "$run" "$dest" --skip-angle "$skip_angle" \
+    --zmin "$zmin" --zmax "$zmax" || status=$?
+  case $status in
+    0) ;;
+    1) failed+=("kc=$kc: a fit failed (see $dest/fit.txt)") ;;
+    *) failed+=("kc=$kc: analysis failed") ;;
+  esac
 done
 
 folders=()

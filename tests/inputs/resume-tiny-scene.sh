@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # An interrupted shear continues from its last restart file: run the tiny scene in two segments
-# (--var segment_angle) and compare with the same run in one go.
+# (--var segment_angle) and compare with the same run in one go. And a bad knob stops run-scene
+# before anything runs.
 #
 #   resume-tiny-scene.sh <inputs/run-scene> <folder with packings/ of the tiny scene> <work folder>
 set -euo pipefail
@@ -11,6 +12,13 @@ cp -r "$packings" "$work/one/" && cp -r "$packings" "$work/two/"
 knobs=(--scene tiny --kc 10 --np 1 --var angle=0.05 --var restart_every=0.025
   --var snapshot_every=0.025)
 fail() { echo "FAIL: $*" >&2; exit 1; }
+
+# a bad shear knob stops before the fill (and names the value)
+status=0
+"$run_scene" --scene tiny --var speedup=-2 --out "$work/bad" >"$work/bad.txt" 2>&1 || status=$?
+[[ $status -eq 2 ]] || fail "speedup = -2: exit $status, not 2"
+grep -q 'speedup = -2 must be > 0' "$work/bad.txt" || fail "speedup = -2 not named: $(cat "$work/bad.txt")"
+[[ -z $(ls "$work/bad/packings" 2>/dev/null) ]] || fail "speedup = -2: something was written"
 
 "$run_scene" "${knobs[@]}" --out "$work/one" >"$work/one.txt" 2>&1 || { cat "$work/one.txt"; fail "reference run"; }
 status=0

@@ -1,0 +1,67 @@
+#!/usr/bin/env bash
+# The analysis of one finished run of inputs/run-scene, into a folder that `sbtool table` reads.
+#
+#   bench/analyse-run.sh RUN DEST [--skip-angle 0.1] [--zmin 0.1] [--zmax 0.9] [--no-forces]
+#
+# Writes, into DEST (replaced only when the analysis succeeded, so nothing half-written is left):
+#   scene.env (the run's, the packing by name only), fields.json, profile.csv (sbtool fields),
+#   fit.json, band.csv (sbtool fit), bond.json (sbtool bond), forces.json (sbtool forces, inside
+#   the band), bands.png (Rc(z), W(z) with the Unger and Ries fits), and the tools' output *.txt.
+# The profile and the snapshots before `skip-angle` rad of rotation are left out.
+# Exit status: 0 ok, 1 a fit failed (the folder is written, see fit.txt), 2 the analysis failed
+# (the folder is not written). Needs SBTOOL (default: build/analysis/sbtool).
+set -euo pipefail
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
+sbtool=${SBTOOL:-${SPLITBOTTOM_BUILD_DIR:-$here/../build}/analysis/sbtool}
+[[ $# -ge 2 ]] || { sed -n '2,13p' "$0" | sed 's/^# \{0,1\}//' >&2; exit 2; }
+run=$1 dest=$2; shift 2
+skip_angle=0.1 zmin=0.1 zmax=0.9 forces=1
+while [[ $# -gt 0 ]]; do
+  case $1 in
+    --skip-angle) skip_angle=$2; shift 2 ;; --zmin) zmin=$2; shift 2 ;;
+    --zmax) zmax=$2; shift 2 ;; --no-forces) forces=; shift ;;
+    *) echo "analyse-run: unknown argument '$1'" >&2; exit 2 ;;
+  esac
+done
+[[ -f $run/scene.env ]] || { echo "analyse-run: $run is not a finished run (no scene.env)" >&2; exit 2; }
+[[ -x $sbtool ]] || { echo "analyse-run: sbtool not found at $sbtool (build the project)" >&2; exit 2; }
+
+mkdir -p "$(dirname "$dest")"
+tmp=$(mktemp -d "$(dirname "$dest")/.$(basename "$dest")-XXXXXX")
+trap 'rm -rf "$tmp"' EXIT
+# the packing's path names this machine's folders: keep its name only
+sed 's|^packing=.*/|packing=|' "$run/scene.env" >"$tmp/scene.env"
+scale=$(sed -n 's/^scale=//p' "$run/scene.env")
+Rs=$(awk -v s="$scale" 'BEGIN {printf "%.10g", 0.085 * s}')
+status=0
+"$sbtool" fields --run "$run" --skip-angle "$skip_angle" --out "$tmp/profile.csv" \
+  --json "$tmp/fields.json" >"$tmp/fields.txt" 2>&1 || status=$?
+if [[ $status -eq 0 ]]; then
+  "$sbtool" fit --profile "$tmp/profile.csv" --H auto --fields "$tmp/fields.json" --Rs "$Rs" \
+    --zmin "$zmin" --zmax "$zmax" --csv "$tmp/band.csv" --json "$tmp/fit.json" >"$tmp/fit.txt" 2>&1 ||
+    status=$?
+fi
+if [[ $status -le 1 ]]; then
+  s=0
+  "$sbtool" bond --run "$run" --all --skip-angle "$skip_angle" --json "$tmp/bond.json" \
+    >"$tmp/bond.txt" 2>&1 || s=$?
+  [[ $s -le 1 ]] || status=$s
+fi
+if [[ $status -le 1 ]]; then
+  H=$(sed -n 's/.*"H_m": *\([-0-9.eE+]*\).*/\1/p' "$tmp/fields.json" | head -n 1)
+  if [[ -n $forces ]]; then
+    "$sbtool" forces --run "$run" --all --skip-angle "$skip_angle" --fit "$tmp/fit.json" \
+      --select inside --json "$tmp/forces.json" >"$tmp/forces.txt" 2>&1 || rm -f "$tmp/forces.json"
+  fi
+  "$sbtool" plot --profile "$tmp/profile.csv" --H "$H" --Rs "$Rs" --zmin "$zmin" --zmax "$zmax" \
+    --what bands --out "$tmp/bands.png" >/dev/null 2>&1 || true
+fi
+if [[ $status -gt 1 || ! -f $tmp/fit.json ]]; then
+  cat "$tmp"/*.txt >&2 || true
+  echo "analyse-run: the analysis of $run failed" >&2
+  exit 2
+fi
+rm -rf "$dest"
+mv "$tmp" "$dest"
+trap - EXIT
+exit "$status"
