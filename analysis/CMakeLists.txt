@@ -15,6 +15,7 @@ add_library(splitbottom_analysis STATIC
   src/band_report.cpp
   src/bond_number.cpp
   src/chunk_io.cpp
+  src/coarse_graining.cpp
   src/contact_law.cpp
   src/contact_region.cpp
   src/contact_sample.cpp
@@ -61,6 +62,7 @@ endif()
 add_executable(sbtool
   tool/main.cpp
   tool/bond_command.cpp
+  tool/coarse_command.cpp
   tool/convert_command.cpp
   tool/fields_command.cpp
   tool/fit_command.cpp

@@ -47,7 +47,8 @@ std::optional<Measured> parameter(const nlohmann::json &fit, const std::string &
 {
   if (!fit.is_object() || fit.value("status", "") != "ok") return std::nullopt;
   if (!fit.contains("parameters") || !fit["parameters"].contains(name))
-    throw std::runtime_error(fmt::format("{}: an ok fit without parameter '{}'", file.string(), name));
+    throw std::runtime_error(
+        fmt::format("{}: an ok fit without parameter '{}'", file.string(), name));
   const auto &p = fit["parameters"][name];
   return Measured{number(p, "value", file), number(p, "error", file)};
 }
@@ -150,9 +151,8 @@ SweepRow read_sweep_row(const fs::path &folder)
     try {
       row.shear_core_seconds = std::stod(*np) * std::stod(*wall);
     } catch (const std::exception &) {
-      throw std::runtime_error(
-          fmt::format("{}: np = '{}' or shear_wall_seconds = '{}' is not a number", env.source,
-                      *np, *wall));
+      throw std::runtime_error(fmt::format(
+          "{}: np = '{}' or shear_wall_seconds = '{}' is not a number", env.source, *np, *wall));
     }
   }
 
@@ -224,7 +224,8 @@ std::string sweep_table_markdown(const std::vector<SweepRow> &rows)
 
 std::string force_table_markdown(const std::vector<SweepRow> &rows)
 {
-  std::string s = "| kc (N/m) | Bo | layers | <f>/<f>_Shaebani | attractive contacts | alpha | f0 |\n";
+  std::string s =
+      "| kc (N/m) | Bo | layers | <f>/<f>_Shaebani | attractive contacts | alpha | f0 |\n";
   s += "|---|---|---|---|---|---|---|\n";
   for (const auto &r : by_kc(rows)) {
     if (r.force_layers == 0) continue;
@@ -238,20 +239,22 @@ std::string force_table_markdown(const std::vector<SweepRow> &rows)
 
 std::string sweep_table_csv(const std::vector<SweepRow> &rows)
 {
-  std::string s = "kc_N_per_m,Bo,Bo_err,A1,A1_err,A2,A2_err,H_m,Rs_m,d_m,zmin_over_H,zmax_over_H,"
-                  "beta,beta_err,Wtop_m,Wtop_err_m,gamma,gamma_err,top_z_over_H,Rc_top_m,"
-                  "Rc_top_err_m,W_top_m,W_top_err_m,unger_status,ries_status,bond_status,"
-                  "shear_core_seconds,force_layers,force_ratio_to_shaebani,attractive_fraction,alpha,"
-                  "alpha_err,f0,f0_err,source\n";
+  std::string s =
+      "kc_N_per_m,Bo,Bo_err,A1,A1_err,A2,A2_err,H_m,Rs_m,d_m,zmin_over_H,zmax_over_H,"
+      "beta,beta_err,Wtop_m,Wtop_err_m,gamma,gamma_err,top_z_over_H,Rc_top_m,"
+      "Rc_top_err_m,W_top_m,W_top_err_m,unger_status,ries_status,bond_status,"
+      "shear_core_seconds,force_layers,force_ratio_to_shaebani,attractive_fraction,alpha,"
+      "alpha_err,f0,f0_err,source\n";
   for (const auto &r : by_kc(rows))
-    s += fmt::format("{:g},{},{},{},{:.10g},{:.10g},{:.10g},{:g},{:g},{},{},{},{:.6g},{},{},{},{},{},"
-                     "{:.1f},{},{:.6g},{:.6g},{},{},{}\n",
-                     r.kc_N_per_m, csv_pair(r.bond_number), csv_pair(r.A1), csv_pair(r.A2), r.H_m,
-                     r.Rs_m, r.mean_diameter_m, r.zmin_over_H, r.zmax_over_H, csv_pair(r.beta),
-                     csv_pair(r.Wtop_m), csv_pair(r.gamma), r.top_z_over_H, csv_pair(r.Rc_top_m),
-                     csv_pair(r.W_top_m), r.unger_status, r.ries_status, r.bond_status,
-                     r.shear_core_seconds, r.force_layers, r.force_ratio_to_shaebani,
-                     r.attractive_fraction, csv_pair(r.tail_alpha), csv_pair(r.tail_f0), r.source);
+    s += fmt::format(
+        "{:g},{},{},{},{:.10g},{:.10g},{:.10g},{:g},{:g},{},{},{},{:.6g},{},{},{},{},{},"
+        "{:.1f},{},{:.6g},{:.6g},{},{},{}\n",
+        r.kc_N_per_m, csv_pair(r.bond_number), csv_pair(r.A1), csv_pair(r.A2), r.H_m, r.Rs_m,
+        r.mean_diameter_m, r.zmin_over_H, r.zmax_over_H, csv_pair(r.beta), csv_pair(r.Wtop_m),
+        csv_pair(r.gamma), r.top_z_over_H, csv_pair(r.Rc_top_m), csv_pair(r.W_top_m),
+        r.unger_status, r.ries_status, r.bond_status, r.shear_core_seconds, r.force_layers,
+        r.force_ratio_to_shaebani, r.attractive_fraction, csv_pair(r.tail_alpha),
+        csv_pair(r.tail_f0), r.source);
   return s;
 }
 

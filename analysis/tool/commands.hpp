@@ -127,6 +127,16 @@ struct ForcesArgs {
 CLI::App *add_forces_command(CLI::App &app, ForcesArgs &args);
 int run_forces(const ForcesArgs &args);
 
+struct CoarseArgs {
+  std::string run;
+  double width_radii = 1.0; // Gaussian width in mean radii; 0: plain bins
+  double bin_radii = 1.0;   // cell size in mean radii (the deck's bins are one a0)
+  double skip_angle_rad = 0.1;
+  std::string out;
+};
+CLI::App *add_coarse_command(CLI::App &app, CoarseArgs &args);
+int run_coarse(const CoarseArgs &args);
+
 struct TableArgs {
   std::vector<std::string> folders;
   std::string markdown_out, csv_out, plot_out;

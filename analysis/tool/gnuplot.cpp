@@ -42,11 +42,11 @@ std::string shell_quote(const std::string &s)
   return out + "'";
 }
 
-
 std::string terminal_for(const fs::path &out, int w, int h)
 {
   const auto ext = out.extension().string();
-  if (ext == ".png") return fmt::format("set terminal pngcairo size {},{} enhanced font ',11'", w, h);
+  if (ext == ".png")
+    return fmt::format("set terminal pngcairo size {},{} enhanced font ',11'", w, h);
   if (ext == ".svg")
     return fmt::format("set terminal svg size {},{} dynamic enhanced font 'sans,11'", w, h);
   throw std::runtime_error(

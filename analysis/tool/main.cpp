@@ -26,6 +26,7 @@ int main(int argc, char **argv)
   sbtool::BondArgs bond_args;
   sbtool::ForcesArgs forces_args;
   sbtool::TableArgs table_args;
+  sbtool::CoarseArgs coarse_args;
   auto *convert = sbtool::add_convert_command(app, convert_args);
   auto *fields = sbtool::add_fields_command(app, fields_args);
   auto *fit = sbtool::add_fit_command(app, fit_args);
@@ -34,6 +35,7 @@ int main(int argc, char **argv)
   auto *bond = sbtool::add_bond_command(app, bond_args);
   auto *forces = sbtool::add_forces_command(app, forces_args);
   auto *table = sbtool::add_table_command(app, table_args);
+  auto *coarse = sbtool::add_coarse_command(app, coarse_args);
 
   try {
     app.parse(argc, argv);
@@ -52,6 +54,7 @@ int main(int argc, char **argv)
     if (*bond) return sbtool::run_bond(bond_args);
     if (*forces) return sbtool::run_forces(forces_args);
     if (*table) return sbtool::run_table(table_args);
+    if (*coarse) return sbtool::run_coarse(coarse_args);
   } catch (const std::exception &e) {
     fmt::print(stderr, "sbtool: error: {}\n", e.what());
     return sbtool::exit_usage;

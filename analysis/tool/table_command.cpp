@@ -53,11 +53,9 @@ std::string write_sweep_plot(const std::vector<splitbottom::SweepRow> &rows, con
   s += "set multiplot layout 2,2\nset key top left\nset xlabel 'Bo'\n";
   s += "set offsets graph 0.05, graph 0.05, graph 0.05, graph 0.05\n"; // Bo = 0 off the axis
   s += "set ylabel '(R_s - R_c)/<d> at the top'\n";
-  s += fmt::format("plot {} using 1:3:2:4 with xyerrorbars pt 7 notitle\n",
-                   gp_quote(top.string()));
+  s += fmt::format("plot {} using 1:3:2:4 with xyerrorbars pt 7 notitle\n", gp_quote(top.string()));
   s += "set ylabel 'W/<d> at the top'\n";
-  s += fmt::format("plot {} using 1:5:2:6 with xyerrorbars pt 7 notitle\n",
-                   gp_quote(top.string()));
+  s += fmt::format("plot {} using 1:5:2:6 with xyerrorbars pt 7 notitle\n", gp_quote(top.string()));
   s += "set offsets 0, 0, 0, 0\n";
   s += "set xlabel 'z/H'\nset ylabel '(R_s - R_c)/<d>'\nset key top left font ',9'\n";
   s += fmt::format("plot for [i=0:{}] {} index i using 1:2:3 with yerrorbars pt 7 ps 0.6 title "

@@ -5,6 +5,7 @@ add_executable(splitbottom_analysis_tests
   band_analysis_test.cpp
   bond_number_test.cpp
   chunk_io_test.cpp
+  coarse_graining_test.cpp
   dump_io_test.cpp
   erf_profile_fit_test.cpp
   filling_height_test.cpp

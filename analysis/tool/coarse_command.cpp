@@ -1,0 +1,94 @@
+#include "commands.hpp"
+
+#include "splitbottom/coarse_graining.hpp"
+#include "splitbottom/profile_io.hpp"
+#include "splitbottom/run_info.hpp"
+#include "splitbottom/run_snapshots.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+
+namespace sbtool {
+
+CLI::App *add_coarse_command(CLI::App &app, CoarseArgs &args)
+{
+  auto *cmd = app.add_subcommand(
+      "coarse", "Coarse-grain a run's particle snapshots (Gaussian kernel, or plain bins) into "
+                "the profile CSV that `fit` reads: omega/Omega per (r, z) cell with its error "
+                "from the scatter between snapshots");
+  cmd->add_option("--run", args.run, "Run folder (particle dumps or an HDF5 file, scene.env)")
+      ->required();
+  cmd->add_option("--width", args.width_radii,
+                  "Gaussian width w, in mean grain radii (0: plain binning)")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--bin", args.bin_radii, "Cell size in r and z, in mean grain radii")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--skip-angle", args.skip_angle_rad,
+                  "Leave out the snapshots before this rotation angle [rad]")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--out", args.out, "Profile CSV (r, z, omega, sigma)")->required();
+  return cmd;
+}
+
+int run_coarse(const CoarseArgs &args)
+{
+  const auto info = splitbottom::read_run_info(args.run);
+  const splitbottom::RunSnapshots snapshots(args.run);
+  std::vector<splitbottom::ParticleFrame> frames;
+  const double rad_per_step = info.rotation_rate_rad_per_s * info.timestep_s;
+  for (const auto s : snapshots.particle_steps())
+    if ((static_cast<double>(s) + 0.5) * rad_per_step >= args.skip_angle_rad)
+      frames.push_back(snapshots.particles(s));
+  if (frames.size() < 2)
+    throw std::runtime_error(fmt::format("{}: {} snapshot(s) after {} rad; the errors need two or "
+                                         "more",
+                                         args.run, frames.size(), args.skip_angle_rad));
+  double a_sum = 0.0, z_top = 0.0;
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < frames.back().size(); ++i)
+    if (frames.back().type[i] == 1) {
+      a_sum += frames.back().radius_m[i];
+      z_top = std::max(z_top, frames.back().z_m[i]);
+      ++n;
+    }
+  if (n == 0) throw std::runtime_error(fmt::format("{}: no mobile grains (type 1)", args.run));
+  const double a = a_sum / static_cast<double>(n);
+  splitbottom::CoarseGrainOptions o;
+  o.r_min_m = info.cell.inner_radius_m;
+  o.r_max_m = info.cell.outer_radius_m;
+  o.z_min_m = 0.0;
+  const double bin = args.bin_radii * a;
+  o.n_r = static_cast<std::size_t>(std::max(1.0, std::round((o.r_max_m - o.r_min_m) / bin)));
+  o.n_z = static_cast<std::size_t>(std::ceil((z_top + 2.0 * a) / bin));
+  o.z_max_m = static_cast<double>(o.n_z) * bin;
+  o.width_m = args.width_radii * a;
+
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto field = splitbottom::coarse_grain(frames, o);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const auto profile = splitbottom::to_profile(field, info.rotation_rate_rad_per_s);
+  splitbottom::write_profile_csv(
+      args.out, profile,
+      fmt::format("sbtool coarse --run {} --width {} --bin {} --skip-angle {}: {} snapshots, w = "
+                  "{:.4g} m, cells {:.4g} m",
+                  args.run, args.width_radii, args.bin_radii, args.skip_angle_rad, frames.size(),
+                  o.width_m, bin));
+  fmt::print("{} snapshots, {} grain samples, w = {:.4g} m, {} x {} cells of {:.4g} m: {:.3g} "
+             "grain samples/s; {} cells in the profile -> {}\n",
+             field.snapshots, field.grain_samples, o.width_m, o.n_r, o.n_z, bin,
+             static_cast<double>(field.grain_samples) / std::max(seconds, 1e-9), profile.size(),
+             args.out);
+  return profile.empty() ? exit_fit_failed : exit_ok;
+}
+
+} // namespace sbtool

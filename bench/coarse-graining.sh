@@ -1,0 +1,57 @@
+#!/usr/bin/env bash
+# Throughput of the coarse-graining (grain samples per second) and the time of all fits, on one
+# finished run, measured side by side.
+#
+#   bench/coarse-graining.sh [RUN] [--rounds 3]
+#
+# RUN: a run folder of inputs/run-scene (default: the campaign's half scene, kc = 0). For each
+# Gaussian width (0 = plain bins, 0.5, 1, 2 mean radii) `sbtool coarse` reports its own
+# throughput; rounds interleave the widths and the median counts. Then `sbtool fit` (erf per
+# height, Unger, Ries) on the profile of `sbtool fields`. Writes bench/results/coarse-graining.txt.
+set -euo pipefail
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
+root=$(cd "$here/.." && pwd)
+sbtool=${SBTOOL:-${SPLITBOTTOM_BUILD_DIR:-$root/build}/analysis/sbtool}
+run=$root/out/campaign/half/kc0 rounds=3
+while [[ $# -gt 0 ]]; do
+  case $1 in
+    --rounds) rounds=$2; shift 2 ;;
+    -*) echo "coarse-graining: unknown argument '$1'" >&2; exit 2 ;;
+    *) run=$1; shift ;;
+  esac
+done
+[[ -f $run/scene.env ]] || { echo "coarse-graining: $run is not a finished run" >&2; exit 2; }
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+declare -A rate
+widths="0 0.5 1 2"
+for round in $(seq 1 "$rounds"); do
+  for w in $widths; do
+    line=$("$sbtool" coarse --run "$run" --width "$w" --skip-angle 0 --out "$work/cg.csv")
+    rate[$w]+="$(echo "$line" | sed -n 's/.*: \([0-9.e+]*\) grain samples\/s.*/\1/p') "
+  done
+done
+median() { tr ' ' '\n' | sed '/^$/d' | sort -g | awk '{ v[NR] = $1 } END { print v[int((NR + 1) / 2)] }'; }
+"$sbtool" fields --run "$run" --out "$work/profile.csv" --json "$work/fields.json" >/dev/null
+scale=$(sed -n 's/^scale=//p' "$run/scene.env")
+Rs=$(awk -v s="$scale" 'BEGIN {printf "%.10g", 0.085 * s}')
+fit_times=()
+for round in $(seq 1 "$rounds"); do
+  t0=$(date +%s.%N)
+  "$sbtool" fit --profile "$work/profile.csv" --H auto --fields "$work/fields.json" --Rs "$Rs" \
+    --zmin 0.1 --zmax 0.9 >/dev/null || true
+  t1=$(date +%s.%N)
+  fit_times+=("$(awk -v a="$t0" -v b="$t1" 'BEGIN { printf "%.3f", b - a }')")
+done
+base=$(echo "${rate[0]}" | median)
+report=$root/bench/results/coarse-graining.txt
+{
+  echo "# bench/coarse-graining.sh <half scene, kc = 0> --rounds $rounds (one core; $(grep -c . "$work/profile.csv") profile cells)"
+  printf '%-22s %16s %12s\n' "kernel" "grain samples/s" "vs bins"
+  for w in $widths; do
+    m=$(echo "${rate[$w]}" | median)
+    label=$([[ $w == 0 ]] && echo "plain bins" || echo "Gaussian w = $w a")
+    printf '%-22s %16.3g %12.2f\n' "$label" "$m" "$(awk -v a="$m" -v b="$base" 'BEGIN { print a / b }')"
+  done
+  echo "all fits (erf per height, Unger, Ries), median of $rounds: $(printf '%s\n' "${fit_times[@]}" | sort -g | sed -n "$(( (rounds + 1) / 2 ))p") s (process included)"
+} | tee "$report"

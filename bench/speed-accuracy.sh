@@ -1,0 +1,134 @@
+#!/usr/bin/env bash
+# Cost against accuracy of the band's numbers (kc = 0): each cheaper choice against the most
+# resolved run, one knob at a time.
+#
+#   bench/speed-accuracy.sh [--np 2] [--runs out/campaign] [--results bench/results/speed-accuracy]
+#                           [--variants "tiny small dt12.5 x8 window0.3 window0.2 window0.1"]
+#                           [--reference half]
+#
+# Variants (inputs/run-scene; the half scene at t_c/25 and 4x rotation unless named):
+#   reference  the half scene: every other choice is compared with it
+#   tiny, small  the cell at 1/4 and 1/3 scale (0.5 rad)
+#   dtF        dt = t_c/F (dt12.5, dt50, ...)
+#   xS         rotation sped up S times (x8, x2, ...)
+#   windowW    the reference run averaged over W rad after the 0.1 rad transient; its cost is
+#              the reference's times (0.1 + W) / 0.5 (the run it needs)
+#   binB       fields binned B a0 wide (bin2, ...), the coarse-graining width
+# Runs are resumable and shared with the campaign (the reference is its kc = 0 run). Writes
+# RESULTS/speed-accuracy.csv (cost in core seconds of the shear stage, beta, gamma, Rc and W at the
+# top and their differences from the reference), speed-accuracy.png, the analysis folders and
+# command.txt. The cheapest variant with |d beta| <= 0.1 and |d gamma| <= 0.05 is printed.
+BUILD_TARGETS="ludingplugin sbtool"
+source "$(dirname "${BASH_SOURCE[0]}")/../tools/common.sh"
+np=$(nproc)
+runs=$ROOT/out/campaign
+results=$ROOT/bench/results/speed-accuracy
+variants="tiny small dt12.5 x8 window0.3 window0.2 window0.1"
+reference=half
+args=("$@")
+while [[ $# -gt 0 ]]; do
+  case $1 in
+    --np) np=$2; shift 2 ;; --runs) runs=$2; shift 2 ;; --results) results=$2; shift 2 ;;
+    --variants) variants=$2; shift 2 ;; --reference) reference=$2; shift 2 ;;
+    -h|--help) sed -n '2,24p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    *) echo "speed-accuracy: unknown argument '$1'" >&2; exit 2 ;;
+  esac
+done
+mkdir -p "$runs" "$results"
+runs=$(cd "$runs" && pwd) results=$(cd "$results" && pwd)
+sbtool=$BUILD/analysis/sbtool
+total_angle=0.5 transient=0.1
+
+# run (or find) a variant's run; prints its folder
+run_variant() {
+  local label=$1 scene=$reference out=$runs extra=()
+  case $label in
+    reference) ;;
+    tiny|small) scene=$label extra=(--var angle=$total_angle --var snapshot_every=0.1) ;;
+    dt*) out=$runs/variants/$label extra=(--var "dt_frac=${label#dt}") ;;
+    x*) out=$runs/variants/$label extra=(--var "speedup=${label#x}") ;;
+    bin*) out=$runs/variants/$label extra=(--var "dz_bin=${label#bin}") ;;
+    *) echo "speed-accuracy: unknown variant '$label'" >&2; return 2 ;;
+  esac
+  if [[ $out != "$runs" && ! -d $out/packings ]]; then
+    # the variants of the reference scene share its packing
+    mkdir -p "$out/packings" && cp "$runs"/packings/"$scene"-* "$out/packings/" 2>/dev/null || true
+  fi
+  local dest=$out/$scene/kc0
+  [[ -f $dest/scene.env ]] || "$ROOT/inputs/run-scene" --scene "$scene" --kc 0 --np "$np" \
+    --out "$out" "${extra[@]}" >/dev/null || return 1
+  echo "$dest"
+}
+
+ref_run=$(run_variant reference)
+folders=()
+costs=()
+for label in reference $variants; do
+  skip=$transient run=
+  case $label in
+    window*) run=$ref_run skip=$(awk -v w="${label#window}" -v t="$total_angle" 'BEGIN { print t - w }') ;;
+    *) run=$(run_variant "$label") || { echo "speed-accuracy: $label: run failed" >&2; continue; } ;;
+  esac
+  dest=$results/$label
+  if [[ ! -f $dest/fit.json || $run/scene.env -nt $dest/fit.json ]]; then
+    SBTOOL=$sbtool "$ROOT/bench/analyse-run.sh" "$run" "$dest" --skip-angle "$skip" --no-forces ||
+      [[ $? -eq 1 ]] || { echo "speed-accuracy: $label: analysis failed" >&2; continue; }
+  fi
+  core=$(awk -F= '$1 == "np" { n = $2 } $1 == "shear_wall_seconds" { w = $2 } END { print n * w }' "$run/scene.env")
+  case $label in
+    window*) core=$(awk -v c="$core" -v w="${label#window}" -v t="$transient" -v a="$total_angle" 'BEGIN { print c * (t + w) / a }') ;;
+  esac
+  folders+=("$label")
+  costs+=("$label=$core")
+done
+
+(cd "$results" && "$sbtool" table --in "${folders[@]}" --csv table.csv >/dev/null) || true
+# columns of table.csv (sbtool table): 13 beta, 14 err, 17 gamma, 18 err, 20 Rc_top, 22 W_top,
+# 10 d, 9 Rs, last: source
+printf '%s\n' "${costs[@]}" >"$results/costs.txt"
+awk -F, -v OFS=, '
+  FNR == NR { split($0, kv, "="); cost[kv[1]] = kv[2]; next }
+  FNR == 1 { next }
+  { src = $NF; beta[src] = $13; gamma[src] = $17; shift[src] = ($9 - $20) / $10; w[src] = $22 / $10
+    order[++n] = src }
+  END {
+    r = "reference"
+    print "variant", "cost_core_s", "beta", "gamma", "Rs_minus_Rc_top_over_d", "W_top_over_d",
+          "d_beta", "d_gamma", "d_shift_over_d", "d_W_over_d", "within_0.1_0.05"
+    for (i = 1; i <= n; ++i) {
+      s = order[i]
+      if (beta[s] == "" || gamma[s] == "" || beta[r] == "") {
+        print s, cost[s], beta[s], gamma[s], "", "", "", "", "", "", "fit failed"; continue }
+      db = beta[s] - beta[r]; dg = gamma[s] - gamma[r]
+      ok = (db <= 0.1 && db >= -0.1 && dg <= 0.05 && dg >= -0.05) ? "yes" : "no"
+      printf "%s,%.0f,%.4f,%.4f,%.3f,%.3f,%.4f,%.4f,%.3f,%.3f,%s\n", s, cost[s], beta[s], gamma[s],
+        shift[s], w[s], db, dg, shift[s] - shift[r], w[s] - w[r], ok
+    }
+  }' "$results/costs.txt" "$results/table.csv" >"$results/speed-accuracy.csv"
+echo "bench/speed-accuracy.sh ${args[*]}" >"$results/command.txt"
+column -s, -t "$results/speed-accuracy.csv"
+best=$(awk -F, 'NR > 1 && $1 != "reference" && $11 == "yes" { if (best == "" || $2 + 0 < c) { best = $1; c = $2 + 0 } }
+  END { print best }' "$results/speed-accuracy.csv")
+echo "cheapest variant within 0.1 in beta and 0.05 in gamma of the reference: ${best:-none}"
+
+if command -v gnuplot >/dev/null; then
+  gnuplot <<GP
+set terminal pngcairo size 1200,900 enhanced font ',11'
+set output '$results/speed-accuracy.png'
+set datafile separator ','
+set logscale x
+set grid
+set xlabel 'cost of the shear [core s]'
+set key off
+set multiplot layout 2,2 title 'kc = 0, against the half scene at t_c/25, rotation x4, 0.4 rad averaged'
+set ylabel '|{/Symbol b} - {/Symbol b}_{ref}|'
+plot '$results/speed-accuracy.csv' every ::2 using 2:(abs(\$7)):1 with labels point pt 7 offset 0,1, 0.1 with lines dt 2
+set ylabel '|{/Symbol g} - {/Symbol g}_{ref}|'
+plot '$results/speed-accuracy.csv' every ::2 using 2:(abs(\$8)):1 with labels point pt 7 offset 0,1, 0.05 with lines dt 2
+set ylabel '|{/Symbol D}(R_s - R_c)| / <d> at the top'
+plot '$results/speed-accuracy.csv' every ::2 using 2:(abs(\$9)):1 with labels point pt 7 offset 0,1
+set ylabel '|{/Symbol D}W| / <d> at the top'
+plot '$results/speed-accuracy.csv' every ::2 using 2:(abs(\$10)):1 with labels point pt 7 offset 0,1
+unset multiplot
+GP
+fi
