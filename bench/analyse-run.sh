@@ -2,24 +2,27 @@
 # The analysis of one finished run of inputs/run-scene, into a folder that `sbtool table` reads.
 #
 #   bench/analyse-run.sh RUN DEST [--skip-angle 0.1] [--zmin 0.1] [--zmax 0.9] [--no-forces]
+#                        [--coarse WIDTH]
 #
 # Writes, into DEST (replaced only when the analysis succeeded, so nothing half-written is left):
 #   scene.env (the run's, the packing by name only), fields.json, profile.csv (sbtool fields),
 #   fit.json, band.csv (sbtool fit), bond.json (sbtool bond), forces.json (sbtool forces, inside
 #   the band), bands.png (Rc(z), W(z) with the Unger and Ries fits), and the tools' output *.txt.
-# The profile and the snapshots before `skip-angle` rad of rotation are left out.
+# The profile and the snapshots before `skip-angle` rad of rotation are left out. --coarse: the
+# profile comes from the particle snapshots coarse-grained with a Gaussian of WIDTH mean radii
+# (sbtool coarse) instead of the deck's fix ave/chunk bins (H still comes from those).
 # Exit status: 0 ok, 1 a fit failed (the folder is written, see fit.txt), 2 the analysis failed
 # (the folder is not written). Needs SBTOOL (default: build/analysis/sbtool).
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 sbtool=${SBTOOL:-${SPLITBOTTOM_BUILD_DIR:-$here/../build}/analysis/sbtool}
-[[ $# -ge 2 ]] || { sed -n '2,13p' "$0" | sed 's/^# \{0,1\}//' >&2; exit 2; }
+[[ $# -ge 2 ]] || { sed -n '2,17p' "$0" | sed 's/^# \{0,1\}//' >&2; exit 2; }
 run=$1 dest=$2; shift 2
-skip_angle=0.1 zmin=0.1 zmax=0.9 forces=1
+skip_angle=0.1 zmin=0.1 zmax=0.9 forces=1 coarse=
 while [[ $# -gt 0 ]]; do
   case $1 in
     --skip-angle) skip_angle=$2; shift 2 ;; --zmin) zmin=$2; shift 2 ;;
-    --zmax) zmax=$2; shift 2 ;; --no-forces) forces=; shift ;;
+    --zmax) zmax=$2; shift 2 ;; --no-forces) forces=; shift ;; --coarse) coarse=$2; shift 2 ;;
     *) echo "analyse-run: unknown argument '$1'" >&2; exit 2 ;;
   esac
 done
@@ -36,6 +39,10 @@ Rs=$(awk -v s="$scale" 'BEGIN {printf "%.10g", 0.085 * s}')
 status=0
 "$sbtool" fields --run "$run" --skip-angle "$skip_angle" --out "$tmp/profile.csv" \
   --json "$tmp/fields.json" >"$tmp/fields.txt" 2>&1 || status=$?
+if [[ $status -eq 0 && -n $coarse ]]; then
+  "$sbtool" coarse --run "$run" --width "$coarse" --skip-angle "$skip_angle" \
+    --out "$tmp/profile.csv" >"$tmp/coarse.txt" 2>&1 || status=$?
+fi
 if [[ $status -eq 0 ]]; then
   "$sbtool" fit --profile "$tmp/profile.csv" --H auto --fields "$tmp/fields.json" --Rs "$Rs" \
     --zmin "$zmin" --zmax "$zmax" --csv "$tmp/band.csv" --json "$tmp/fit.json" >"$tmp/fit.txt" 2>&1 ||

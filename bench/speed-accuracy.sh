@@ -3,7 +3,7 @@
 # resolved run, one knob at a time.
 #
 #   bench/speed-accuracy.sh [--np 2] [--runs out/campaign] [--results bench/results/speed-accuracy]
-#                           [--variants "tiny small dt12.5 x8 window0.3 window0.2 window0.1"]
+#                           [--variants "tiny small dt12.5 x8 window0.3 window0.2 window0.1 cg0 cg1 cg2"]
 #                           [--reference half]
 #
 # Variants (inputs/run-scene; the half scene at t_c/25 and 4x rotation unless named):
@@ -13,7 +13,9 @@
 #   xS         rotation sped up S times (x8, x2, ...)
 #   windowW    the reference run averaged over W rad after the 0.1 rad transient; its cost is
 #              the reference's times (0.1 + W) / 0.5 (the run it needs)
-#   binB       fields binned B a0 wide (bin2, ...), the coarse-graining width
+#   cgW        the reference run's snapshots coarse-grained with a Gaussian of W mean radii
+#              (sbtool coarse; cg0 is plain bins), in place of its fix ave/chunk bins; the cost
+#              is the reference's (the snapshots come with the run)
 # Runs are resumable and shared with the campaign (the reference is its kc = 0 run). Writes
 # RESULTS/speed-accuracy.csv (cost in core seconds of the shear stage, beta, gamma, Rc and W at the
 # top and their differences from the reference), speed-accuracy.png, the analysis folders and
@@ -23,7 +25,7 @@ source "$(dirname "${BASH_SOURCE[0]}")/../tools/common.sh"
 np=$(nproc)
 runs=$ROOT/out/campaign
 results=$ROOT/bench/results/speed-accuracy
-variants="tiny small dt12.5 x8 window0.3 window0.2 window0.1"
+variants="tiny small dt12.5 x8 window0.3 window0.2 window0.1 cg0 cg1 cg2"
 reference=half
 args=("$@")
 while [[ $# -gt 0 ]]; do
@@ -47,7 +49,6 @@ run_variant() {
     tiny|small) scene=$label extra=(--var angle=$total_angle --var snapshot_every=0.1) ;;
     dt*) out=$runs/variants/$label extra=(--var "dt_frac=${label#dt}") ;;
     x*) out=$runs/variants/$label extra=(--var "speedup=${label#x}") ;;
-    bin*) out=$runs/variants/$label extra=(--var "dz_bin=${label#bin}") ;;
     *) echo "speed-accuracy: unknown variant '$label'" >&2; return 2 ;;
   esac
   if [[ $out != "$runs" && ! -d $out/packings ]]; then
@@ -64,14 +65,15 @@ ref_run=$(run_variant reference)
 folders=()
 costs=()
 for label in reference $variants; do
-  skip=$transient run=
+  skip=$transient run= how=()
   case $label in
+    cg*) run=$ref_run how=(--coarse "${label#cg}") ;;
     window*) run=$ref_run skip=$(awk -v w="${label#window}" -v t="$total_angle" 'BEGIN { print t - w }') ;;
     *) run=$(run_variant "$label") || { echo "speed-accuracy: $label: run failed" >&2; continue; } ;;
   esac
   dest=$results/$label
   if [[ ! -f $dest/fit.json || $run/scene.env -nt $dest/fit.json ]]; then
-    SBTOOL=$sbtool "$ROOT/bench/analyse-run.sh" "$run" "$dest" --skip-angle "$skip" --no-forces ||
+    SBTOOL=$sbtool "$ROOT/bench/analyse-run.sh" "$run" "$dest" --skip-angle "$skip" --no-forces "${how[@]}" ||
       [[ $? -eq 1 ]] || { echo "speed-accuracy: $label: analysis failed" >&2; continue; }
   fi
   core=$(awk -F= '$1 == "np" { n = $2 } $1 == "shear_wall_seconds" { w = $2 } END { print n * w }' "$run/scene.env")
