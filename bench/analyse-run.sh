@@ -68,6 +68,13 @@ if [[ $status -gt 1 || ! -f $tmp/fit.json ]]; then
   echo "analyse-run: the analysis of $run failed" >&2
   exit 2
 fi
+# the outputs name the run and this folder by their paths: keep them relative, so that the
+# results can be committed and compared wherever they were made
+runs_root=$(cd "$run/.." && pwd)
+for f in "$tmp"/*.txt "$tmp"/*.json "$tmp"/*.csv; do
+  [[ -f $f ]] || continue
+  sed -i -e "s|$tmp/||g" -e "s|$runs_root/||g" "$f"
+done
 rm -rf "$dest"
 mv "$tmp" "$dest"
 trap - EXIT
