@@ -13,6 +13,7 @@ add_library(splitbottom_analysis STATIC
   src/band_analysis.cpp
   src/axisymmetric_fields.cpp
   src/band_report.cpp
+  src/block_bootstrap.cpp
   src/bond_number.cpp
   src/chunk_io.cpp
   src/coarse_graining.cpp

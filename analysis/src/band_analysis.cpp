@@ -55,6 +55,17 @@ BandAnalysis analyse_band(const Profile &profile, const BandAnalysisOptions &opt
 
   out.unger = fit_unger(centres, H, Rs, options.unger);
   out.ries = fit_ries(widths, H, options.ries);
+  if (options.bootstrap_resamples > 0) {
+    BootstrapOptions b;
+    b.block = options.bootstrap_block;
+    b.resamples = options.bootstrap_resamples;
+    if (out.unger.ok())
+      out.unger_bootstrap = block_bootstrap(
+          centres, [&](const auto &s) { return fit_unger(s, H, Rs, options.unger); }, b);
+    if (out.ries.ok())
+      out.ries_bootstrap = block_bootstrap(
+          widths, [&](const auto &s) { return fit_ries(s, H, options.ries); }, b);
+  }
   // Too few points here means too few rows fitted: say how many, so the cause is visible.
   const std::string rows_note =
       fmt::format(" ({} of {} rows in z/H range [{}, {}] fitted)", out.rows_ok(), out.rows.size(),

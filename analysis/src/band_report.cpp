@@ -54,6 +54,20 @@ std::string band_analysis_json(const BandAnalysis &a)
   j["rows"] = std::move(rows);
   j["unger"] = fit_json(a.unger);
   j["ries"] = fit_json(a.ries);
+  auto add_bootstrap = [](nlohmann::json &fit, const std::optional<BootstrapResult> &b) {
+    if (!b) return;
+    nlohmann::json bj{{"status", std::string(to_string(b->status))},
+                      {"block", b->block},
+                      {"resamples", b->resamples},
+                      {"resamples_ok", b->resamples_ok}};
+    if (b->ok())
+      for (const auto &p : b->errors) bj["errors"][p.name] = p.error;
+    else
+      bj["reason"] = b->reason;
+    fit["bootstrap"] = bj;
+  };
+  add_bootstrap(j["unger"], a.unger_bootstrap);
+  add_bootstrap(j["ries"], a.ries_bootstrap);
   return j.dump(2);
 }
 
@@ -117,6 +131,19 @@ std::string band_analysis_summary(const BandAnalysis &a)
   } else {
     s += fmt::format("Ries:  failed ({}): {}\n", to_string(a.ries.status), a.ries.reason);
   }
+  for (const auto *b : {&a.unger_bootstrap, &a.ries_bootstrap}) {
+    if (!*b) continue;
+    const auto &boot = **b;
+    s += fmt::format("{} block bootstrap ({} of {} resamples, blocks of {} rows): ",
+                     b == &a.unger_bootstrap ? "Unger" : "Ries ", boot.resamples_ok, boot.resamples,
+                     boot.block);
+    if (boot.ok())
+      for (const auto &p : boot.errors) s += fmt::format("{} +- {:.4g}  ", p.name, p.error);
+    else
+      s += fmt::format("failed ({}): {}", to_string(boot.status), boot.reason);
+    s += "\n";
+  }
+
   return s;
 }
 

@@ -27,6 +27,8 @@ struct FitArgs {
   double zmin_over_H = 0.1;
   double zmax_over_H = 1.0;
   bool absolute_sigma = false;
+  std::size_t bootstrap = 0; // resamples; 0: none
+  std::size_t block = 3;
   std::string csv_out;
   std::string json_out;
 };

@@ -71,6 +71,13 @@ CLI::App *add_fit_command(CLI::App &app, FitArgs &args)
   cmd->add_flag("--absolute-sigma", args.absolute_sigma,
                 "Treat sigma as true standard errors (default: relative weights, errors scaled "
                 "by chi2/dof)");
+  cmd->add_option("--bootstrap", args.bootstrap,
+                  "Also block-bootstrap the Unger and Ries fits with this many resamples "
+                  "(neighbouring heights are correlated; 0: no)")
+      ->capture_default_str();
+  cmd->add_option("--block", args.block, "Rows per bootstrap block")
+      ->capture_default_str()
+      ->check(CLI::Range(std::size_t{1}, std::size_t{100}));
   cmd->add_option("--csv", args.csv_out, "Write the per-row fits as CSV");
   cmd->add_option("--json", args.json_out, "Write all fits as JSON");
   return cmd;
@@ -86,6 +93,8 @@ int run_fit(const FitArgs &args)
   options.Rs_m = args.Rs_m;
   options.zmin_over_H = args.zmin_over_H;
   options.zmax_over_H = args.zmax_over_H;
+  options.bootstrap_resamples = args.bootstrap;
+  options.bootstrap_block = args.block;
   const auto scale =
       args.absolute_sigma ? splitbottom::SigmaScale::absolute : splitbottom::SigmaScale::relative;
   options.erf.sigma_scale = options.unger.sigma_scale = options.ries.sigma_scale = scale;

@@ -3,6 +3,7 @@
 // The shear band of one run: erf fits per height row, then Unger's law on Rc(z) and Ries' law on
 // W(z) over the rows that fitted.
 
+#include "splitbottom/block_bootstrap.hpp"
 #include "splitbottom/erf_profile_fit.hpp"
 #include "splitbottom/fit_result.hpp"
 #include "splitbottom/profile.hpp"
@@ -10,6 +11,7 @@
 #include "splitbottom/unger_fit.hpp"
 
 #include <cstddef>
+#include <optional>
 #include <vector>
 
 namespace splitbottom {
@@ -24,6 +26,9 @@ struct BandAnalysisOptions {
   ErfFitOptions erf;
   UngerFitOptions unger;
   RiesFitOptions ries;
+  // > 0: block-bootstrap errors of the Unger and Ries fits as well (block_bootstrap.hpp)
+  std::size_t bootstrap_resamples = 0;
+  std::size_t bootstrap_block = 3;
 };
 
 struct BandRow {
@@ -41,6 +46,8 @@ struct BandAnalysis {
   std::size_t rows_outside_range = 0; // rows of the profile that were not fitted
   FitResult unger;                    // "beta"
   FitResult ries;                     // "Wtop" [m], "gamma"
+  // when asked for and the fit is ok: the block-bootstrap errors of its parameters
+  std::optional<BootstrapResult> unger_bootstrap, ries_bootstrap;
 
   std::size_t rows_ok() const;
   bool ok() const { return unger.ok() && ries.ok(); }
