@@ -11,7 +11,7 @@
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 root=$(cd "$here/.." && pwd)
-build=${SPLITBOTTOM_BUILD_DIR:-$root/build}
+source "$here/shear-lib.sh"
 scene=half kc=0 angle=0.05 rounds=2 ranks="1 2" packings=$root/out/campaign
 while [[ $# -gt 0 ]]; do
   case $1 in
@@ -20,11 +20,7 @@ while [[ $# -gt 0 ]]; do
     *) echo "mpi-speedup: unknown argument '$1'" >&2; exit 2 ;;
   esac
 done
-case $scene in tiny) scale=0.25 ;; small) scale=0.3333 ;; half) scale=0.5 ;; paper) scale=1.0 ;;
-  *) echo "mpi-speedup: unknown scene '$scene'" >&2; exit 2 ;; esac
-lroot=$(sed -n 's/^LAMMPS_ROOT:PATH=//p' "$build/CMakeCache.txt")
-LMP=${LMP:-$lroot/bin/lmp}
-export LAMMPS_PLUGIN_PATH=${LAMMPS_PLUGIN_PATH:-$build/plugins}
+scale=$(scene_scale "$scene") || exit 2
 packing=$("$root/inputs/run-scene" --scene "$scene" --out "$packings" --fill-only)
 work=$root/out/mpi-speedup
 mkdir -p "$work"
@@ -32,13 +28,8 @@ mkdir -p "$work"
 declare -A times
 for round in $(seq 1 "$rounds"); do
   for n in $ranks; do
-    mpi=(); [[ $n -eq 1 ]] || mpi=(mpirun -np "$n" --allow-run-as-root)
     dir=$work/$scene-np$n-round$round
-    rm -rf "$dir" && mkdir -p "$dir"
-    (cd "$dir" && "${mpi[@]}" "$LMP" -nocite -in "$root/inputs/split-bottom/in.shear" \
-      -var deckdir "$root/inputs/split-bottom" -var scale "$scale" -var speedup 4 \
-      -var packing "$packing" -var kc "$kc" -var angle "$angle" -var profile_every "$angle" \
-      -var snapshot_every 100 -var restart_every 0 >screen.txt 2>&1) ||
+    short_shear "$dir" "$n" "$scale" "$packing" "$kc" "$angle" ||
       { tail -n 5 "$dir/screen.txt" >&2; echo "mpi-speedup: the run on $n ranks failed" >&2; exit 1; }
     t=$(sed -n 's/^Loop time of \([0-9.eE+-]*\) on .*/\1/p' "$dir/screen.txt" | tail -n 1)
     echo "round $round, $n rank(s): loop $t s" >&2

@@ -13,7 +13,7 @@
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 root=$(cd "$here/.." && pwd)
-build=${SPLITBOTTOM_BUILD_DIR:-$root/build}
+source "$here/shear-lib.sh"
 scene=tiny kcs="0 200" fracs="25 15 10 8 6 5 4 3 2.5 2 1.5" angle=0.05 np=2 out=$root/out/stability
 while [[ $# -gt 0 ]]; do
   case $1 in
@@ -22,12 +22,7 @@ while [[ $# -gt 0 ]]; do
     *) echo "stability: unknown argument '$1'" >&2; exit 2 ;;
   esac
 done
-case $scene in tiny) scale=0.25 ;; small) scale=0.3333 ;; half) scale=0.5 ;; paper) scale=1.0 ;;
-  *) echo "stability: unknown scene '$scene'" >&2; exit 2 ;; esac
-lroot=$(sed -n 's/^LAMMPS_ROOT:PATH=//p' "$build/CMakeCache.txt")
-LMP=${LMP:-$lroot/bin/lmp}
-export LAMMPS_PLUGIN_PATH=${LAMMPS_PLUGIN_PATH:-$build/plugins}
-mpi=(); [[ $np -eq 1 ]] || mpi=(mpirun -np "$np" --allow-run-as-root)
+scale=$(scene_scale "$scene") || exit 2
 mkdir -p "$out"
 packing=$("$root/inputs/run-scene" --scene "$scene" --np "$np" --out "$out" --fill-only)
 
@@ -41,13 +36,9 @@ for kc in $kcs; do
   ref=
   for f in $fracs; do
     dir=$out/$scene-kc$kc-frac$f
-    rm -rf "$dir" && mkdir -p "$dir"
     status=ok
-    (cd "$dir" && "${mpi[@]}" "$LMP" -nocite -in "$root/inputs/split-bottom/in.shear" \
-      -var deckdir "$root/inputs/split-bottom" -var scale "$scale" -var speedup 4 \
-      -var packing "$packing" -var kc "$kc" -var dt_frac "$f" -var angle "$angle" \
-      -var profile_every "$angle" -var snapshot_every 100 -var restart_every 0 \
-      -var thermo_every 100 >screen.txt 2>&1) || status=failed
+    short_shear "$dir" "$np" "$scale" "$packing" "$kc" "$angle" -var dt_frac "$f" \
+      -var thermo_every 100 || status=failed
     # thermo rows: step time progress rotated KE inertial atoms
     kemax=$(awk '$1 ~ /^[0-9]+$/ && NF == 7 { if ($5 !~ /^[-+0-9.eE]+$/) { print "nan"; exit }
       if ($5 + 0 > m) m = $5 + 0 } END { if (m != "") print m }' "$dir/screen.txt" | tail -n 1)

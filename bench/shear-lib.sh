@@ -1,0 +1,31 @@
+# Sourced by the bench scripts that run the shear deck directly on a scene's packing.
+# Needs `root` (the repository) to be set.
+
+build=${SPLITBOTTOM_BUILD_DIR:-$root/build}
+lroot=$(sed -n 's/^LAMMPS_ROOT:PATH=//p' "$build/CMakeCache.txt" 2>/dev/null || true)
+LMP=${LMP:-$lroot/bin/lmp}
+export LAMMPS_PLUGIN_PATH=${LAMMPS_PLUGIN_PATH:-$build/plugins}
+[[ -x $LMP ]] || { echo "$(basename "$0"): lmp not found at '$LMP' (build the project)" >&2; exit 2; }
+
+# The cell scale of a named scene (as inputs/run-scene).
+scene_scale() {
+  case $1 in
+    tiny) echo 0.25 ;; small) echo 0.3333 ;; half) echo 0.5 ;; paper) echo 1.0 ;;
+    *) echo "$(basename "$0"): unknown scene '$1' (tiny, small, half, paper)" >&2; return 2 ;;
+  esac
+}
+
+# short_shear DIR RANKS SCALE PACKING KC ANGLE [-var NAME VALUE ...]: in.shear from the packing
+# for ANGLE rad at 4x rotation, without snapshots or restart files, output in DIR/screen.txt.
+# Returns LAMMPS's status.
+short_shear() {
+  local dir=$1 n=$2 scale=$3 packing=$4 kc=$5 angle=$6
+  shift 6
+  local mpi=()
+  [[ $n -eq 1 ]] || mpi=(mpirun -np "$n" --allow-run-as-root)
+  rm -rf "$dir" && mkdir -p "$dir"
+  (cd "$dir" && "${mpi[@]}" "$LMP" -nocite -in "$root/inputs/split-bottom/in.shear" \
+    -var deckdir "$root/inputs/split-bottom" -var scale "$scale" -var speedup 4 \
+    -var packing "$packing" -var kc "$kc" -var angle "$angle" -var profile_every "$angle" \
+    -var snapshot_every 100 -var restart_every 0 "$@" >screen.txt 2>&1)
+}
