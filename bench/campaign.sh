@@ -11,7 +11,7 @@
 #
 # Per run, into RESULTS/kc<kc>/ (small files, meant to be committed): what bench/analyse-run.sh
 # writes (the run's scene.env, the fields, the fits, the Bond numbers, force statistics, a plot)
-# and for the sweep: RESULTS/table.md, table.csv, sweep.png (sbtool table), command.txt.
+# and for the sweep: RESULTS/table.md, table.csv, sweep.png, forces.png (sbtool table), command.txt.
 # Defaults: --runs out/campaign (large dumps, not committed), --results bench/results/campaign-<scene>.
 # Exit status: 0 when every run and fit succeeded, 1 when some failed (see the table), 2 for bad usage.
 BUILD_TARGETS="ludingplugin sbtool"
@@ -89,7 +89,7 @@ folders=()
 for kc in $kcs; do [[ -f $results/kc$kc/fit.json ]] && folders+=("$results/kc$kc"); done
 [[ ${#folders[@]} -gt 0 ]] || { echo "campaign: no run was analysed" >&2; exit 1; }
 (cd "$results" && "$sbtool" table --in "${folders[@]#"$results/"}" --markdown table.md \
-  --csv table.csv --plot sweep.png) || failed+=("table: a fit or a Bond number failed")
+  --csv table.csv --plot sweep.png --force-plot forces.png) || failed+=("table: a fit or a Bond number failed")
 echo "bench/campaign.sh ${args[*]}" >"$results/command.txt"
 
 if [[ ${#failed[@]} -gt 0 ]]; then

@@ -110,9 +110,31 @@ void read_forces(const fs::path &file, SweepRow &row)
     throw std::runtime_error(fmt::format("{}: not a list of layers", file.string()));
   double contacts = 0.0, ratio = 0.0, attractive = 0.0;
   WeightedMean alpha, f0;
-  for (std::size_t i = 1; i < layers.size(); ++i) {
+  for (std::size_t i = 0; i < layers.size(); ++i) {
     const auto &l = layers[i];
     if (status_of(l, file, "a layer") != "ok") continue;
+    ForceLayer fl;
+    fl.pressure_Pa = l.contains("stress") ? number(l["stress"], "pressure_Pa", file) : 0.0;
+    fl.mean_force_N = number(l, "mean_force_N", file);
+    fl.shaebani_mean_force_N = number(l, "shaebani_mean_force_N", file);
+    fl.mean_positive_force_N = l.value("mean_positive_force_N", 0.0);
+    fl.mean_negative_force_N = l.value("mean_negative_force_N", 0.0);
+    fl.fraction_attractive = number(l, "fraction_attractive", file);
+    fl.mean_overlap_over_plastic_limit = l.value("mean_overlap_over_plastic_limit", 0.0);
+    if (l.contains("tail")) {
+      fl.tail_alpha = parameter(l["tail"], "alpha", file);
+      fl.tail_f0 = parameter(l["tail"], "f0", file);
+      if (l["tail"].contains("parameters") && l["tail"]["parameters"].contains("log_A"))
+        if (const auto a = parameter(l["tail"], "log_A", file)) fl.tail_log_A = a->value;
+    }
+    if (l.contains("pdf") && l["pdf"].contains("bins"))
+      for (const auto &b : l["pdf"]["bins"]) {
+        fl.pdf_f.push_back(0.5 * (number(b, "lo", file) + number(b, "hi", file)));
+        fl.pdf_density.push_back(number(b, "density", file));
+        fl.pdf_error.push_back(number(b, "error", file));
+      }
+    row.layers.push_back(std::move(fl));
+    if (i == 0) continue; // next to the glued bottom: not in the summary
     const double n = number(l, "n_contacts", file);
     ratio += n * number(l, "mean_force_N", file) / number(l, "shaebani_mean_force_N", file);
     attractive += n * number(l, "fraction_attractive", file);
@@ -200,6 +222,19 @@ SweepRow read_sweep_row(const fs::path &folder)
     row.bond_number =
         Measured{number(g, "bond_number", bond_file), g.value("bond_number_error", 0.0)};
     row.mean_diameter_m = 2.0 * number(g, "mean_radius_m", bond_file);
+  }
+  if (bond.contains("local") && bond["local"].is_array()) {
+    double s = 0.0, a = 0.0, n = 0.0;
+    for (const auto &l : bond["local"])
+      if (l.value("status", "") == "ok") {
+        s += std::abs(number(l, "simulation_bond_number", bond_file));
+        a += std::abs(number(l, "analytical_bond_number", bond_file));
+        n += 1.0;
+      }
+    if (n > 0.0) {
+      row.mean_simulation_local_bond = s / n;
+      row.mean_analytical_local_bond = a / n;
+    }
   }
   const fs::path forces_file = folder / "forces.json";
   if (fs::exists(forces_file)) read_forces(forces_file, row);

@@ -141,7 +141,7 @@ int run_coarse(const CoarseArgs &args);
 
 struct TableArgs {
   std::vector<std::string> folders;
-  std::string markdown_out, csv_out, plot_out;
+  std::string markdown_out, csv_out, plot_out, force_plot_out;
   std::string gnuplot = "gnuplot";
 };
 CLI::App *add_table_command(CLI::App &app, TableArgs &args);

@@ -69,6 +69,97 @@ std::string write_sweep_plot(const std::vector<splitbottom::SweepRow> &rows, con
   return s;
 }
 
+// The paper's force figures over a sweep: Bond numbers against kc (its Fig. 3), <f> against p
+// with Shaebani's prediction (Fig. 10), <f_pos>, |<f_neg>| (Fig. 11), the attractive fraction
+// (Fig. 12), <delta>/delta^p_max (Fig. 13) against p, and the PDFs of f/<f> of the lowest and
+// the highest kc in the middle layer with their tail fits (Fig. 14).
+std::string write_force_plot(const std::vector<splitbottom::SweepRow> &rows, const fs::path &dir)
+{
+  const fs::path bond = dir / "bond.dat", layers = dir / "layers.dat", pdf = dir / "pdf.dat";
+  std::string titles;
+  std::size_t blocks = 0;
+  {
+    auto b = open_file(bond);
+    b << "# kc Bo Bo_err Bo_s_l Bo_a_l\n";
+    for (const auto &r : rows)
+      if (r.bond_number)
+        b << fmt::format("{} {} {} {} {}\n", r.kc_N_per_m, r.bond_number->value,
+                         r.bond_number->error, r.mean_simulation_local_bond,
+                         r.mean_analytical_local_bond);
+    auto l = open_file(layers);
+    for (const auto &r : rows) {
+      if (r.layers.empty()) continue;
+      for (const auto &x : r.layers)
+        l << fmt::format("{} {} {} {} {} {} {}\n", x.pressure_Pa, x.mean_force_N,
+                         x.shaebani_mean_force_N, x.mean_positive_force_N, -x.mean_negative_force_N,
+                         x.fraction_attractive, x.mean_overlap_over_plastic_limit);
+      l << "\n\n";
+      titles += r.bond_number ? fmt::format("Bo={:.2f} ", r.bond_number->value)
+                              : fmt::format("kc={:g} ", r.kc_N_per_m);
+      ++blocks;
+    }
+  }
+  if (blocks == 0) throw std::runtime_error("no run has force statistics (forces.json)");
+  // PDFs: the first and the last run with layers, middle layer
+  std::vector<const splitbottom::SweepRow *> ends;
+  for (const auto &r : rows)
+    if (!r.layers.empty()) ends.push_back(&r);
+  if (ends.size() > 1) ends.erase(ends.begin() + 1, ends.end() - 1);
+  std::string pdf_plot = "plot ";
+  {
+    auto p = open_file(pdf);
+    std::size_t k = 0;
+    for (const auto *r : ends) {
+      const auto &x = r->layers[r->layers.size() / 2];
+      for (std::size_t i = 0; i < x.pdf_f.size(); ++i)
+        if (x.pdf_density[i] > 0.0)
+          p << fmt::format("{} {} {}\n", x.pdf_f[i], x.pdf_density[i], x.pdf_error[i]);
+      p << "\n\n";
+      const std::string label = r->bond_number ? fmt::format("Bo={:.2f}", r->bond_number->value)
+                                               : fmt::format("kc={:g}", r->kc_N_per_m);
+      pdf_plot +=
+          fmt::format("{}{} index {} using 1:2:3 with yerrorbars pt 7 ps 0.5 lc {} title "
+                      "'{}, p = {:.0f} Pa'",
+                      k ? ", " : "", gp_quote(pdf.string()), k, k + 1, label, x.pressure_Pa);
+      if (x.tail_alpha && x.tail_f0)
+        pdf_plot += fmt::format(", x >= 1 ? exp({}) * exp(-(x / {})**{}) : 1/0 with lines lw 2 lc "
+                                "{} title 'tail: {{/Symbol a}} = {:.2f}, f_0 = {:.2f}'",
+                                x.tail_log_A, x.tail_f0->value, x.tail_alpha->value, k + 1,
+                                x.tail_alpha->value, x.tail_f0->value);
+      ++k;
+    }
+  }
+  const auto each = [&](const std::string &using_, const std::string &style) {
+    return fmt::format("plot for [i=0:{}] {} index i using {} {} title word(titles, i+1)",
+                       blocks - 1, gp_quote(layers.string()), using_, style);
+  };
+  std::string s = fmt::format("titles = {}\n", gp_quote(titles));
+  s += "set multiplot layout 2,3\nset key top left font ',8'\nset format y '%g'\n";
+  s += "set logscale y\nset xlabel 'k_c [N/m]'\nset ylabel 'Bond number'\n";
+  s +=
+      fmt::format("plot {0} using 1:($2 > 0 ? $2 : 1/0) with linespoints pt 7 title 'Bo (global)', "
+                  "{0} using 1:($4 > 0 ? $4 : 1/0) with linespoints pt 9 title '<Bo^s_l>', "
+                  "{0} using 1:($5 > 0 ? $5 : 1/0) with linespoints pt 5 title '<Bo^a_l>'\n",
+                  gp_quote(bond.string()));
+  s += "unset logscale y\nset xlabel 'p [Pa]'\nset ylabel '<f> [N]'\n";
+  s += each("1:2", "with points pt 7 ps 0.7") +
+       fmt::format(", {} using 1:3 with lines lc black dt 2 title 'Shaebani'\n",
+                   gp_quote(layers.string()));
+  s += "set logscale y\nset ylabel '<f_{pos}>, |<f_{neg}>| [N]'\n";
+  s += each("1:4", "with points pt 7 ps 0.7") + ", " +
+       fmt::format("for [i=0:{}] {} index i using 1:($5 > 0 ? $5 : 1/0) with points pt 6 ps 0.7 "
+                   "notitle\n",
+                   blocks - 1, gp_quote(layers.string()));
+  s += "unset logscale y\nset ylabel 'attractive fraction'\n";
+  s += each("1:6", "with linespoints pt 7 ps 0.7") + "\n";
+  s += "set ylabel '<{/Symbol d}>/{/Symbol d}^p_{max}'\n";
+  s += each("1:7", "with linespoints pt 7 ps 0.7") + "\n";
+  s += "set logscale y\nset xlabel 'f/<f>'\nset ylabel 'P(f/<f>)'\nset key top right\n";
+  s += pdf_plot + "\n";
+  s += "unset multiplot\n";
+  return s;
+}
+
 } // namespace
 
 CLI::App *add_table_command(CLI::App &app, TableArgs &args)
@@ -84,6 +175,10 @@ CLI::App *add_table_command(CLI::App &app, TableArgs &args)
   cmd->add_option("--csv", args.csv_out, "Write the table as CSV");
   cmd->add_option("--plot", args.plot_out,
                   "Plot (Rs - Rc)/d and W/d at the top against Bo, and Rc(z), W(z) (.png or .svg)");
+  cmd->add_option("--force-plot", args.force_plot_out,
+                  "Plot the force statistics of the sweep: Bond numbers against kc, <f> with "
+                  "Shaebani's prediction, <f_pos>, <f_neg>, the attractive fraction and "
+                  "<delta>/delta^p_max against p, force PDFs (.png or .svg)");
   cmd->add_option("--gnuplot", args.gnuplot, "gnuplot executable")->capture_default_str();
   return cmd;
 }
@@ -109,6 +204,20 @@ int run_table(const TableArgs &args)
   fmt::print("{}", markdown);
   if (!args.markdown_out.empty()) open_file(args.markdown_out) << markdown;
   if (!args.csv_out.empty()) open_file(args.csv_out) << splitbottom::sweep_table_csv(rows);
+  if (!args.force_plot_out.empty()) {
+    GnuplotJob forces = job;
+    forces.gnuplot = args.gnuplot;
+    forces.out = args.force_plot_out;
+    forces.width_px = 1500;
+    forces.height_px = 900;
+    forces.provenance = "sbtool table --force-plot";
+    auto sorted = rows;
+    std::sort(sorted.begin(), sorted.end(),
+              [](const auto &a, const auto &b) { return a.kc_N_per_m < b.kc_N_per_m; });
+    WorkDir dir("");
+    run_gnuplot(forces, dir, write_force_plot(sorted, dir.path()));
+    fmt::print("wrote {}\n", fs::absolute(args.force_plot_out).string());
+  }
   if (!args.plot_out.empty()) {
     auto sorted = rows;
     std::sort(sorted.begin(), sorted.end(),

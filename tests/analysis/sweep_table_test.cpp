@@ -114,6 +114,11 @@ TEST_F(SweepFolder, ForceSummarySkipsTheLowestLayer)
   EXPECT_NEAR(row.tail_alpha->value, (100 * 1.0 + 25 * 2.0) / 125.0, 1e-12);
   EXPECT_NEAR(row.tail_alpha->error, 1.0 / std::sqrt(125.0), 1e-12);
   EXPECT_CONTAINS(force_table_markdown({row}), "| 50 | 1.2 ± 0.05 | 2 | 0.625 | 2.50 % |");
+  // every layer is kept for the plots, the lowest too
+  ASSERT_EQ(row.layers.size(), 3u);
+  EXPECT_DOUBLE_EQ(row.layers[0].mean_force_N, 2.0);
+  ASSERT_TRUE(row.layers[2].tail_alpha);
+  EXPECT_DOUBLE_EQ(row.layers[2].tail_alpha->value, 2.0);
 }
 
 TEST_F(SweepFolder, MissingOrMalformedFilesAreNamed)

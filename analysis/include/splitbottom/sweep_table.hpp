@@ -26,6 +26,18 @@ struct BandPoint {
   Measured Rc_m, W_m;
 };
 
+// One height layer of forces.json (inside the band), for the force plots.
+struct ForceLayer {
+  double pressure_Pa = 0.0;
+  double mean_force_N = 0.0, shaebani_mean_force_N = 0.0;
+  double mean_positive_force_N = 0.0, mean_negative_force_N = 0.0;
+  double fraction_attractive = 0.0;
+  double mean_overlap_over_plastic_limit = 0.0;
+  std::optional<Measured> tail_alpha, tail_f0; // with log_A below: the fitted tail
+  double tail_log_A = 0.0;
+  std::vector<double> pdf_f, pdf_density, pdf_error; // bin centres of f/<f>, P(f/<f>), errors
+};
+
 struct SweepRow {
   std::string source; // the folder read
   std::string scene;
@@ -50,6 +62,9 @@ struct SweepRow {
   double force_ratio_to_shaebani = 0.0;
   double attractive_fraction = 0.0;
   std::optional<Measured> tail_alpha, tail_f0;
+  std::vector<ForceLayer> layers; // every ok layer of forces.json, the lowest included
+  // the local Bond numbers of bond.json, averaged over its layers that are ok (0 if none)
+  double mean_simulation_local_bond = 0.0, mean_analytical_local_bond = 0.0;
   // cost: ranks x wall-clock seconds of the shear stage (0 when scene.env does not say)
   double shear_core_seconds = 0.0;
 };
