@@ -185,17 +185,24 @@ CLI::App *add_table_command(CLI::App &app, TableArgs &args)
 
 int run_table(const TableArgs &args)
 {
-  GnuplotJob job;
-  if (!args.plot_out.empty()) {
+  // gnuplot and the formats are checked before anything is read or written
+  auto plot_job = [&](const std::string &out, int width, int height, const std::string &what) {
+    GnuplotJob job;
     job.gnuplot = args.gnuplot;
-    job.out = args.plot_out;
-    job.width_px = 1200;
-    job.height_px = 900;
-    job.provenance = "sbtool table";
-    check_gnuplot(job);
-  }
+    job.out = out;
+    job.width_px = width;
+    job.height_px = height;
+    job.provenance = what;
+    if (!out.empty()) check_gnuplot(job);
+    return job;
+  };
+  const auto sweep_job = plot_job(args.plot_out, 1200, 900, "sbtool table --plot");
+  const auto force_job = plot_job(args.force_plot_out, 1500, 900, "sbtool table --force-plot");
+
   std::vector<splitbottom::SweepRow> rows;
   for (const auto &f : args.folders) rows.push_back(splitbottom::read_sweep_row(f));
+  std::stable_sort(rows.begin(), rows.end(),
+                   [](const auto &a, const auto &b) { return a.kc_N_per_m < b.kc_N_per_m; });
   auto markdown = splitbottom::sweep_table_markdown(rows);
   // only when some run has force statistics: more than the two header lines
   if (const auto forces = splitbottom::force_table_markdown(rows);
@@ -204,27 +211,13 @@ int run_table(const TableArgs &args)
   fmt::print("{}", markdown);
   if (!args.markdown_out.empty()) open_file(args.markdown_out) << markdown;
   if (!args.csv_out.empty()) open_file(args.csv_out) << splitbottom::sweep_table_csv(rows);
-  if (!args.force_plot_out.empty()) {
-    GnuplotJob forces = job;
-    forces.gnuplot = args.gnuplot;
-    forces.out = args.force_plot_out;
-    forces.width_px = 1500;
-    forces.height_px = 900;
-    forces.provenance = "sbtool table --force-plot";
-    auto sorted = rows;
-    std::sort(sorted.begin(), sorted.end(),
-              [](const auto &a, const auto &b) { return a.kc_N_per_m < b.kc_N_per_m; });
+  for (const auto *job : {&force_job, &sweep_job}) {
+    if (job->out.empty()) continue;
     WorkDir dir("");
-    run_gnuplot(forces, dir, write_force_plot(sorted, dir.path()));
-    fmt::print("wrote {}\n", fs::absolute(args.force_plot_out).string());
-  }
-  if (!args.plot_out.empty()) {
-    auto sorted = rows;
-    std::sort(sorted.begin(), sorted.end(),
-              [](const auto &a, const auto &b) { return a.kc_N_per_m < b.kc_N_per_m; });
-    WorkDir dir("");
-    run_gnuplot(job, dir, write_sweep_plot(sorted, dir.path()));
-    fmt::print("wrote {}\n", fs::absolute(args.plot_out).string());
+    run_gnuplot(*job, dir,
+                job == &force_job ? write_force_plot(rows, dir.path())
+                                  : write_sweep_plot(rows, dir.path()));
+    fmt::print("wrote {}\n", fs::absolute(job->out).string());
   }
   bool all_ok = true;
   for (const auto &r : rows) all_ok = all_ok && r.beta && r.gamma && r.bond_number;
