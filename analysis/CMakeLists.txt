@@ -12,6 +12,7 @@ find_package(CLI11 CONFIG REQUIRED)
 add_library(splitbottom_analysis STATIC
   src/band_analysis.cpp
   src/axisymmetric_fields.cpp
+  src/axisymmetric_kernel.cpp
   src/band_report.cpp
   src/block_bootstrap.cpp
   src/bond_number.cpp
@@ -37,6 +38,7 @@ add_library(splitbottom_analysis STATIC
   src/run_info.cpp
   src/run_snapshots.cpp
   src/snapshot_h5.cpp
+  src/stress_field.cpp
   src/strain_rate_directions.cpp
   src/sweep_table.cpp
   src/synthetic_profile.cpp

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <stdexcept>
@@ -180,6 +181,66 @@ TEST(CoarseGraining, ErrorsFromTheScatterBetweenSnapshots)
   EXPECT_NEAR(b.omega_error_rad_per_s[c], expected, 1e-12);
 }
 
+// The fine-grid convolution against the direct kernel: a random packing, every cell.
+TEST(CoarseGraining, FineGridAgreesWithTheDirectKernel)
+{
+  const double Ri = 0.0147, Ro = 0.055, H = 0.018, w = 1.1e-3, spin = 0.3;
+  auto f = uniform_rings(Ri, Ro, 150, H, 20, spin);
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> jitter(-1e-3, 1e-3), noise(-0.05, 0.05);
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    f.x_m[i] += jitter(rng);
+    f.y_m[i] += jitter(rng);
+    f.z_m[i] = std::clamp(f.z_m[i] + jitter(rng), 1e-5, H);
+    f.vx_m_per_s[i] = -(spin + noise(rng)) * f.y_m[i];
+    f.vy_m_per_s[i] = (spin + noise(rng)) * f.x_m[i];
+  }
+  const auto direct_options = grid(Ri, Ro, H, 34, 14, w);
+  const auto direct = coarse_grain({f}, direct_options);
+  double rho_max = 0.0;
+  for (const double rho : direct.density_kg_per_m3) rho_max = std::max(rho_max, rho);
+  for (const double fine : {w / 4, w / 8}) {
+    auto o = direct_options;
+    o.fine_cell_m = fine;
+    const auto field = coarse_grain({f}, o);
+    EXPECT_EQ(field.grain_samples, direct.grain_samples);
+    double worst_rho = 0.0, worst_omega = 0.0;
+    for (std::size_t c = 0; c < 34 * 14; ++c) {
+      worst_rho =
+          std::max(worst_rho, std::abs(field.density_kg_per_m3[c] - direct.density_kg_per_m3[c]));
+      if (direct.density_kg_per_m3[c] > 0.2 * rho_max)
+        worst_omega =
+            std::max(worst_omega, std::abs(field.omega_rad_per_s[c] - direct.omega_rad_per_s[c]));
+    }
+    // a grain's widening by the linear weights is t (1 - t) h^2, h^2/6 on average: the
+    // differences are of order h^2/w^2 per grain and average out over grains (measured 1.8e-3
+    // and 3.6e-4 of the density at w/4 and w/8)
+    const double tolerance = fine < w / 5 ? 6e-4 : 3e-3;
+    EXPECT_LT(worst_rho / rho_max, tolerance) << "fine cell " << fine;
+    EXPECT_LT(worst_omega / spin, tolerance) << "fine cell " << fine;
+  }
+}
+
+TEST(CoarseGraining, FineGridKeepsUniformDensityAndRigidRotation)
+{
+  const double R = 0.02, H = 0.01, w = 1e-3, spin = 0.5;
+  const auto f = uniform_rings(0.0, R, 2000, H, 100, spin);
+  const double rho0 = uniform_density(0.0, R, H, f.size());
+  auto o = grid(0.0, R, H, 40, 20, w);
+  o.fine_cell_m = w / 4;
+  const auto field = coarse_grain({f, f}, o);
+  double worst = 0.0;
+  for (std::size_t iz = 0; iz < 20; ++iz) {
+    if (field.z_m(iz) > H - 5 * w) continue;
+    for (std::size_t ir = 0; ir < 40; ++ir) {
+      const std::size_t c = field.index(ir, iz);
+      worst = std::max(worst, std::abs(field.density_kg_per_m3[c] / rho0 - 1));
+      EXPECT_NEAR(field.omega_rad_per_s[c], spin, 1e-12 * spin);
+    }
+  }
+  EXPECT_LT(worst, 0.01); // down to the axis, at the outer wall and at the bottom
+}
+
 TEST(CoarseGraining, BadOptionsAreNamed)
 {
   const auto f = uniform_rings(0.01, 0.02, 10, 0.01, 2);
@@ -204,6 +265,14 @@ TEST(CoarseGraining, BadOptionsAreNamed)
     EXPECT_CONTAINS(e.what(), "no grain of type 7");
   }
   EXPECT_THROW(coarse_grain({}, grid(0.01, 0.02, 0.01, 4, 4, 1e-3)), std::invalid_argument);
+  o = grid(0.01, 0.02, 0.01, 4, 4, 1e-3);
+  o.fine_cell_m = 0.6e-3;
+  try {
+    coarse_grain({f}, o);
+    FAIL();
+  } catch (const std::invalid_argument &e) {
+    EXPECT_CONTAINS(e.what(), "fine cell = 0.0006 m must be at most half the width 0.001 m");
+  }
 }
 
 } // namespace

@@ -259,6 +259,64 @@ BandGeometry paper_band()
   return b;
 }
 
+// The paper's band sampled on 1 mm cells: the measured gradient points where the fitted laws'
+// does, a linear field's gradient is exact, and contacts land in the same eigen-directions.
+TEST(MeasuredOmegaGradient, FollowsTheBandAndSplitsContactsAlike)
+{
+  const auto band = paper_band();
+  Profile linear, banded;
+  for (double z = 0.0005; z < band.H_m; z += 1e-3)
+    for (double r = 0.0155; r < 0.11; r += 1e-3) {
+      linear.push_back({r, z, 3.0 * r - 2.0 * z, 0.01});
+      const auto Rc = band.centre_m(z);
+      const auto W = band.width_m(z);
+      if (Rc && W) banded.push_back({r, z, 0.5 + 0.5 * std::erf((r - *Rc) / *W), 0.01});
+    }
+  const auto exact = measured_omega_gradient(linear);
+  const auto g = exact(0.05, 0.01);
+  ASSERT_TRUE(g);
+  EXPECT_NEAR((*g)[0], 3.0, 1e-9);
+  EXPECT_NEAR((*g)[1], -2.0, 1e-9);
+  EXPECT_FALSE(exact(0.2, 0.01)); // outside the grid
+  EXPECT_FALSE(exact(0.05, -0.01));
+
+  const auto measured = measured_omega_gradient(banded);
+  const auto fitted = band_omega_gradient(band);
+  std::vector<ContactSample> contacts;
+  std::vector<EigenDirection> expected;
+  std::size_t points = 0;
+  for (double z = 0.1 * band.H_m; z < 0.9 * band.H_m; z += 0.004) {
+    const double Rc = *band.centre_m(z), W = *band.width_m(z);
+    for (const double u : {-0.7, 0.0, 0.7}) {
+      const double r = Rc + u * W;
+      const auto a = fitted(r, z), b = measured(r, z);
+      ASSERT_TRUE(a && b);
+      const double cosine = ((*a)[0] * (*b)[0] + (*a)[1] * (*b)[1]) /
+                            (std::hypot((*a)[0], (*a)[1]) * std::hypot((*b)[0], (*b)[1]));
+      EXPECT_GT(cosine, std::cos(0.03)) << "r = " << r << " m, z = " << z << " m";
+      ++points;
+      const std::array<double, 3> p{r * 0.6, r * 0.8, z};
+      const auto d = *strain_rate_directions(p, (*a)[0], (*a)[1]);
+      for (int k = 0; k < 3; ++k) {
+        const auto dir = static_cast<EigenDirection>(k);
+        contacts.push_back(
+            make_contact(p, tilt(d[dir], d[static_cast<EigenDirection>((k + 1) % 3)], 0.95), 1e-3));
+        expected.push_back(dir);
+      }
+    }
+  }
+  EXPECT_GT(points, 20u);
+  const auto split = split_by_direction(contacts, measured, 1e-3);
+  EXPECT_EQ(split.n_without_gradient, 0u);
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_EQ(split.directions[k].contacts.size(), points);
+    for (const auto i : split.directions[k].contacts)
+      EXPECT_EQ(expected[i], split.directions[k].direction);
+  }
+  EXPECT_THROW(measured_omega_gradient(Profile{{0.02, 0.01, 0.1, 0.01}, {0.03, 0.01, 0.2, 0.01}}),
+               std::invalid_argument);
+}
+
 TEST(ContactRegion, InsideAndOutsideTheBand)
 {
   const auto band = paper_band();

@@ -15,9 +15,14 @@
 // (r* its radius), which makes a uniform packing come out uniform up to the wall, to the order
 // of the width's curvature corrections. At the axis (r_min = 0) the image is subtracted instead:
 // rho r is odd in r, so a uniform packing stays exactly uniform down to r = 0.
-// Cost: the kernel is cut at `cutoff` widths and separable, so each grain touches about
-// (2 cutoff w / bin)^2 cells with four exponentials; a convolution by FFT would only pay off for
-// kernels much wider than the bins.
+// Cost: evaluated directly (fine_cell_m = 0), the kernel is cut at `cutoff` widths and
+// separable, so each grain touches about (2 cutoff w / bin)^2 cells with four exponentials. On a
+// fine grid (fine_cell_m > 0, at most w/2) each grain costs four additions per field whatever w
+// is: the grains are spread over the fine cells by linear weights and the fine grid is convolved
+// with the Gaussian onto the cells (the mean widening by the linear weights, h^2/6, is taken off
+// the width; a grain's own is t (1 - t) h^2 with t its place in the fine cell). On a random
+// packing the two differ by 2e-3 of the density at h = w/4 and 4e-4 at w/8
+// (coarse_graining_test); bench/coarse-graining.sh compares their speed.
 
 #include "splitbottom/dump_io.hpp"
 #include "splitbottom/profile.hpp"
@@ -32,10 +37,11 @@ struct CoarseGrainOptions {
   // The domain (the cell's walls) and its cells: n_r x n_z bins of equal width.
   double r_min_m = 0.0, r_max_m = 0.0, z_min_m = 0.0, z_max_m = 0.0;
   std::size_t n_r = 0, n_z = 0;
-  double width_m = 0.0;  // Gaussian width w; 0: plain binning (each grain in its bin)
-  double cutoff = 3.0;   // kernel support, in widths
-  bool images = true;    // fold the kernel back at the walls (see above)
-  std::int64_t type = 1; // grains of this type (the deck's mobile grains), 0 for all
+  double width_m = 0.0;     // Gaussian width w; 0: plain binning (each grain in its bin)
+  double cutoff = 3.0;      // kernel support, in widths
+  double fine_cell_m = 0.0; // > 0: convolve on a fine grid of this cell size (<= w/2); 0: direct
+  bool images = true;       // fold the kernel back at the walls (see above)
+  std::int64_t type = 1;    // grains of this type (the deck's mobile grains), 0 for all
 };
 
 struct CoarseGrainedField {
@@ -53,13 +59,17 @@ struct CoarseGrainedField {
 };
 
 // Throws std::invalid_argument naming the option for an empty or inverted domain, no cells, a
-// negative width or cutoff, and for frames without grains of the type.
+// negative width or cutoff, a fine cell wider than w/2, and for frames without grains of the
+// type.
 CoarseGrainedField coarse_grain(const std::vector<ParticleFrame> &snapshots,
                                 const CoarseGrainOptions &options);
 
 // The profile `sbtool fit` reads: omega / rotation rate and its standard error, for the cells
 // whose density is at least `min_density_fraction` of the median density of the occupied cells
 // and whose error is known (two snapshots or more); sigma is at least min_sigma.
+// The checks of coarse_grain on the options alone.
+void validate(const CoarseGrainOptions &options);
+
 Profile to_profile(const CoarseGrainedField &field, double rotation_rate_rad_per_s,
                    double min_density_fraction = 0.1, double min_sigma = 1e-6);
 

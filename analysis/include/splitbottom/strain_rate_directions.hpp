@@ -16,6 +16,7 @@
 #include "splitbottom/contact_region.hpp"
 #include "splitbottom/contact_sample.hpp"
 #include "splitbottom/force_pdf.hpp"
+#include "splitbottom/profile.hpp"
 
 #include <array>
 #include <cstddef>
@@ -45,6 +46,15 @@ using OmegaGradient = std::function<std::optional<std::array<double, 2>>(double 
 // grad omega is along sign(A2) (1, -Rc'(z) - u W'(z)), u = (r - Rc)/W. Its magnitude carries
 // A2 = 1/2 (the paper's amplitude); only its direction is used.
 OmegaGradient band_omega_gradient(const BandGeometry &band);
+
+// The gradient of a measured field (`sbtool fields` or `sbtool coarse`): central differences
+// between neighbouring cells of the profile's grid (one-sided at an edge or next to a missing
+// cell), interpolated bilinearly between the cell centres; nullopt outside the grid (beyond half
+// a cell) or where neither neighbour along an axis is known. Noise in omega goes into the
+// direction where the gradient is small, i.e. outside the band; inside it the direction is
+// measured rather than taken from the fitted laws. Throws std::invalid_argument for a profile
+// with fewer than two radii or two heights.
+OmegaGradient measured_omega_gradient(const Profile &profile);
 
 // At a point of the cell (x, y, z); nullopt on the axis or where the gradient vanishes.
 std::optional<StrainRateDirections> strain_rate_directions(const std::array<double, 3> &point_m,
