@@ -72,10 +72,11 @@ add_executable(sbtool
   tool/forces_command.cpp
   tool/gnuplot.cpp
   tool/plot_command.cpp
+  tool/stress_command.cpp
   tool/synth_command.cpp
   tool/table_command.cpp
 )
-target_link_libraries(sbtool PRIVATE splitbottom_analysis CLI11::CLI11 fmt::fmt)
+target_link_libraries(sbtool PRIVATE splitbottom_analysis CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(sbtool PRIVATE -Wall -Wextra -Wpedantic -Wshadow)
 endif()

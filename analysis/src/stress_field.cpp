@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <unordered_set>
 
 namespace splitbottom {
 namespace {
@@ -217,7 +218,15 @@ StressField coarse_grain_stress(const std::vector<ParticleFrame> &particles,
       cylindrical(dv, dv, e, f.mass_kg[i], q);
       kinetic_kernel.add(e.r, z, q);
     }
+    std::unordered_set<std::int64_t> walls;
+    if (options.skip_wall_pairs && o.type != 0)
+      for (const auto &g : contacts[k].grains)
+        if (g.type != o.type) walls.insert(g.id);
     for (const auto &c : contacts[k].contacts) {
+      if (walls.count(c.id1) && walls.count(c.id2)) {
+        ++out.wall_pairs_skipped;
+        continue;
+      }
       const auto n = c.unit_normal();
       const double back = c.radius2_m - 0.5 * c.overlap_m; // contact point to centre 2
       const Vec x2{c.point_m[0] - n[0] * back, c.point_m[1] - n[1] * back,
@@ -248,6 +257,48 @@ StressField coarse_grain_stress(const std::vector<ParticleFrame> &particles,
     mean_and_error(con[a], out.contact_Pa[a], out.contact_error_Pa[a]);
   }
   mean_and_error(pressure, out.pressure_Pa, out.pressure_error_Pa);
+  return out;
+}
+
+} // namespace splitbottom
+
+namespace splitbottom {
+
+std::vector<StressLayer> layer_means(const StressField &f, double g)
+{
+  if (!(g > 0.0)) throw std::invalid_argument(fmt::format("layer_means: g = {} m/s^2", g));
+  const auto &o = f.options.grid;
+  const double hz = (o.z_max_m - o.z_min_m) / static_cast<double>(o.n_z);
+  std::vector<StressLayer> out(o.n_z);
+  for (std::size_t iz = 0; iz < o.n_z; ++iz) {
+    StressLayer &l = out[iz];
+    l.z_m = f.z_m(iz);
+    double volume = 0.0, var = 0.0;
+    for (std::size_t ir = 0; ir < o.n_r; ++ir) {
+      const std::size_t c = f.index(ir, iz);
+      const double v = f.r_m(ir); // the ring's volume, up to 2 pi h_r h_z
+      volume += v;
+      l.density_kg_per_m3 += v * f.density_kg_per_m3[c];
+      l.pressure_Pa += v * f.pressure_Pa[c];
+      var += v * v * f.pressure_error_Pa[c] * f.pressure_error_Pa[c];
+      for (std::size_t a = 0; a < 3; ++a) {
+        l.contact_pressure_Pa += v * f.contact_Pa[a][c] / 3.0;
+        l.kinetic_pressure_Pa += v * f.kinetic_Pa[a][c] / 3.0;
+      }
+      l.sigma_zz_Pa += v * (f.contact_Pa[2][c] + f.kinetic_Pa[2][c]);
+    }
+    l.density_kg_per_m3 /= volume;
+    l.pressure_Pa /= volume;
+    l.pressure_error_Pa = std::sqrt(var) / volume;
+    l.contact_pressure_Pa /= volume;
+    l.kinetic_pressure_Pa /= volume;
+    l.sigma_zz_Pa /= volume;
+  }
+  double above = 0.0;
+  for (std::size_t k = o.n_z; k-- > 0;) {
+    out[k].weight_above_Pa = above + 0.5 * g * out[k].density_kg_per_m3 * hz;
+    above += g * out[k].density_kg_per_m3 * hz;
+  }
   return out;
 }
 

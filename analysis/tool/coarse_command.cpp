@@ -1,3 +1,4 @@
+#include "cell_grid.hpp"
 #include "commands.hpp"
 
 #include "splitbottom/coarse_graining.hpp"
@@ -16,6 +17,65 @@
 
 namespace sbtool {
 
+void add_cell_grid_options(CLI::App &cmd, CellGridArgs &args)
+{
+  cmd.add_option("--width", args.width_radii,
+                 "Gaussian width w, in mean grain radii (0: plain binning)")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  cmd.add_option("--bin", args.bin_radii, "Cell size in r and z, in mean grain radii")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd.add_option("--fine", args.fine_widths,
+                 "Convolve on a fine grid of this cell size, in widths (at most 0.5); 0: "
+                 "evaluate the kernel for each grain")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 0.5));
+}
+
+splitbottom::CoarseGrainOptions cell_grid(const splitbottom::RunInfo &info,
+                                          const std::vector<splitbottom::ParticleFrame> &frames,
+                                          const CellGridArgs &args)
+{
+  double a_sum = 0.0, z_top = 0.0;
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < frames.back().size(); ++i)
+    if (frames.back().type[i] == 1) {
+      a_sum += frames.back().radius_m[i];
+      z_top = std::max(z_top, frames.back().z_m[i]);
+      ++n;
+    }
+  if (n == 0)
+    throw std::runtime_error(fmt::format("{}: no mobile grains (type 1)", frames.back().source));
+  const double a = a_sum / static_cast<double>(n);
+  splitbottom::CoarseGrainOptions o;
+  o.r_min_m = info.cell.inner_radius_m;
+  o.r_max_m = info.cell.outer_radius_m;
+  o.z_min_m = 0.0;
+  const double bin = args.bin_radii * a;
+  o.n_r = static_cast<std::size_t>(std::max(1.0, std::round((o.r_max_m - o.r_min_m) / bin)));
+  o.n_z = static_cast<std::size_t>(std::ceil((z_top + 2.0 * a) / bin));
+  o.z_max_m = static_cast<double>(o.n_z) * bin;
+  o.width_m = args.width_radii * a;
+  o.fine_cell_m = args.fine_widths * o.width_m;
+  return o;
+}
+
+std::vector<std::int64_t> steps_after(const splitbottom::RunInfo &info,
+                                      const std::vector<std::int64_t> &steps, double skip_angle_rad,
+                                      const std::string &run)
+{
+  const double rad_per_step = info.rotation_rate_rad_per_s * info.timestep_s;
+  std::vector<std::int64_t> out;
+  for (const auto s : steps) // half a step of slack: a snapshot exactly at the angle is kept
+    if ((static_cast<double>(s) + 0.5) * rad_per_step >= skip_angle_rad) out.push_back(s);
+  if (out.size() < 2)
+    throw std::runtime_error(fmt::format("{}: {} snapshot(s) after {} rad; the errors need two or "
+                                         "more",
+                                         run, out.size(), skip_angle_rad));
+  return out;
+}
+
 CLI::App *add_coarse_command(CLI::App &app, CoarseArgs &args)
 {
   auto *cmd = app.add_subcommand(
@@ -24,13 +84,7 @@ CLI::App *add_coarse_command(CLI::App &app, CoarseArgs &args)
                 "from the scatter between snapshots");
   cmd->add_option("--run", args.run, "Run folder (particle dumps or an HDF5 file, scene.env)")
       ->required();
-  cmd->add_option("--width", args.width_radii,
-                  "Gaussian width w, in mean grain radii (0: plain binning)")
-      ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--bin", args.bin_radii, "Cell size in r and z, in mean grain radii")
-      ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+  add_cell_grid_options(*cmd, args.grid);
   cmd->add_option("--skip-angle", args.skip_angle_rad,
                   "Leave out the snapshots before this rotation angle [rad]")
       ->capture_default_str()
@@ -44,33 +98,10 @@ int run_coarse(const CoarseArgs &args)
   const auto info = splitbottom::read_run_info(args.run);
   const splitbottom::RunSnapshots snapshots(args.run);
   std::vector<splitbottom::ParticleFrame> frames;
-  const double rad_per_step = info.rotation_rate_rad_per_s * info.timestep_s;
-  for (const auto s : snapshots.particle_steps())
-    if ((static_cast<double>(s) + 0.5) * rad_per_step >= args.skip_angle_rad)
-      frames.push_back(snapshots.particles(s));
-  if (frames.size() < 2)
-    throw std::runtime_error(fmt::format("{}: {} snapshot(s) after {} rad; the errors need two or "
-                                         "more",
-                                         args.run, frames.size(), args.skip_angle_rad));
-  double a_sum = 0.0, z_top = 0.0;
-  std::size_t n = 0;
-  for (std::size_t i = 0; i < frames.back().size(); ++i)
-    if (frames.back().type[i] == 1) {
-      a_sum += frames.back().radius_m[i];
-      z_top = std::max(z_top, frames.back().z_m[i]);
-      ++n;
-    }
-  if (n == 0) throw std::runtime_error(fmt::format("{}: no mobile grains (type 1)", args.run));
-  const double a = a_sum / static_cast<double>(n);
-  splitbottom::CoarseGrainOptions o;
-  o.r_min_m = info.cell.inner_radius_m;
-  o.r_max_m = info.cell.outer_radius_m;
-  o.z_min_m = 0.0;
-  const double bin = args.bin_radii * a;
-  o.n_r = static_cast<std::size_t>(std::max(1.0, std::round((o.r_max_m - o.r_min_m) / bin)));
-  o.n_z = static_cast<std::size_t>(std::ceil((z_top + 2.0 * a) / bin));
-  o.z_max_m = static_cast<double>(o.n_z) * bin;
-  o.width_m = args.width_radii * a;
+  for (const auto s : steps_after(info, snapshots.particle_steps(), args.skip_angle_rad, args.run))
+    frames.push_back(snapshots.particles(s));
+  const auto o = cell_grid(info, frames, args.grid);
+  const double bin = (o.r_max_m - o.r_min_m) / static_cast<double>(o.n_r);
 
   const auto t0 = std::chrono::steady_clock::now();
   const auto field = splitbottom::coarse_grain(frames, o);
@@ -79,10 +110,10 @@ int run_coarse(const CoarseArgs &args)
   const auto profile = splitbottom::to_profile(field, info.rotation_rate_rad_per_s);
   splitbottom::write_profile_csv(
       args.out, profile,
-      fmt::format("sbtool coarse --run {} --width {} --bin {} --skip-angle {}: {} snapshots, w = "
-                  "{:.4g} m, cells {:.4g} m",
-                  args.run, args.width_radii, args.bin_radii, args.skip_angle_rad, frames.size(),
-                  o.width_m, bin));
+      fmt::format("sbtool coarse --run {} --width {} --bin {} --fine {} --skip-angle {}: {} "
+                  "snapshots, w = {:.4g} m, cells {:.4g} m",
+                  args.run, args.grid.width_radii, args.grid.bin_radii, args.grid.fine_widths,
+                  args.skip_angle_rad, frames.size(), o.width_m, bin));
   fmt::print("{} snapshots, {} grain samples, w = {:.4g} m, {} x {} cells of {:.4g} m: {:.3g} "
              "grain samples/s; {} cells in the profile -> {}\n",
              field.snapshots, field.grain_samples, o.width_m, o.n_r, o.n_z, bin,

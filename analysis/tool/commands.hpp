@@ -123,21 +123,40 @@ struct ForcesArgs {
   double bin_width = 0.1;
   double tail_min = 1.0;
   double threshold = 0.9;
+  std::string directions_from; // a profile CSV: the measured omega gradient, not the fitted laws
   std::string csv_out;
   std::string json_out;
 };
 CLI::App *add_forces_command(CLI::App &app, ForcesArgs &args);
 int run_forces(const ForcesArgs &args);
 
+// The (r, z) cells and kernel of `coarse` and `stress` (cell_grid.hpp).
+struct CellGridArgs {
+  double width_radii = 1.0;  // Gaussian width in mean radii; 0: plain bins
+  double bin_radii = 1.0;    // cell size in mean radii (the deck's bins are one a0)
+  double fine_widths = 0.25; // fine-grid cell in widths; 0: the kernel evaluated per grain
+};
+
 struct CoarseArgs {
   std::string run;
-  double width_radii = 1.0; // Gaussian width in mean radii; 0: plain bins
-  double bin_radii = 1.0;   // cell size in mean radii (the deck's bins are one a0)
+  CellGridArgs grid;
   double skip_angle_rad = 0.1;
   std::string out;
 };
 CLI::App *add_coarse_command(CLI::App &app, CoarseArgs &args);
 int run_coarse(const CoarseArgs &args);
+
+struct StressArgs {
+  std::string run;
+  CellGridArgs grid;
+  double skip_angle_rad = 0.1;
+  std::size_t branch_points = 4;
+  double gravity_m_per_s2 = 9.81;
+  std::string out, json_out, plot_out;
+  std::string gnuplot = "gnuplot";
+};
+CLI::App *add_stress_command(CLI::App &app, StressArgs &args);
+int run_stress(const StressArgs &args);
 
 struct TableArgs {
   std::vector<std::string> folders;

@@ -6,6 +6,7 @@
 #include "splitbottom/force_report.hpp"
 #include "splitbottom/force_statistics.hpp"
 #include "splitbottom/profile_io.hpp"
+#include "splitbottom/strain_rate_directions.hpp"
 
 #include <fmt/format.h>
 
@@ -66,6 +67,10 @@ CLI::App *add_forces_command(CLI::App &app, ForcesArgs &args)
                   "A contact belongs to an eigen-direction when |n_c . n_dir| >= this")
       ->capture_default_str()
       ->check(CLI::Range(0.7072, 1.0));
+  cmd->add_option("--directions-from", args.directions_from,
+                  "Eigen-directions from the gradient of this measured profile CSV (`fields` or "
+                  "`coarse`) instead of the fitted band's laws")
+      ->check(CLI::ExistingFile);
   cmd->add_option("--csv", args.csv_out, "Write one line per layer as CSV");
   cmd->add_option("--json", args.json_out, "Write everything, PDFs included, as JSON");
   return cmd;
@@ -83,7 +88,10 @@ int run_forces(const ForcesArgs &args)
   const auto side = args.select == "inside"    ? splitbottom::BandSide::inside
                     : args.select == "outside" ? splitbottom::BandSide::outside
                                                : splitbottom::BandSide::all;
-  const auto gradient = splitbottom::band_omega_gradient(band);
+  const auto gradient = args.directions_from.empty()
+                            ? splitbottom::band_omega_gradient(band)
+                            : splitbottom::measured_omega_gradient(
+                                  splitbottom::read_profile_csv(args.directions_from));
 
   std::vector<splitbottom::ForceStatistics> regions;
   const auto n = args.snapshots.layers;
@@ -99,9 +107,11 @@ int run_forces(const ForcesArgs &args)
   }
 
   fmt::print("run: {} ({}), kc = {} N/m; band H = {} m, Rs = {} m, beta = {:.4g}, Wtop = {:.4g} "
-             "m, gamma = {:.4g}; contacts {} the band\n",
+             "m, gamma = {:.4g}; contacts {} the band; eigen-directions from {}\n",
              args.snapshots.run, run.steps, run.law.kc_N_per_m, band.H_m, band.Rs_m, band.beta,
-             band.Wtop_m, band.gamma, args.select);
+             band.Wtop_m, band.gamma, args.select,
+             args.directions_from.empty() ? std::string("the fitted laws")
+                                          : "the gradient of " + args.directions_from);
   fmt::print("{}", splitbottom::force_statistics_summary(regions));
   if (!args.csv_out.empty()) {
     auto out = open_output_file(args.csv_out);

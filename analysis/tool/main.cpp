@@ -27,6 +27,7 @@ int main(int argc, char **argv)
   sbtool::ForcesArgs forces_args;
   sbtool::TableArgs table_args;
   sbtool::CoarseArgs coarse_args;
+  sbtool::StressArgs stress_args;
   auto *convert = sbtool::add_convert_command(app, convert_args);
   auto *fields = sbtool::add_fields_command(app, fields_args);
   auto *fit = sbtool::add_fit_command(app, fit_args);
@@ -36,6 +37,7 @@ int main(int argc, char **argv)
   auto *forces = sbtool::add_forces_command(app, forces_args);
   auto *table = sbtool::add_table_command(app, table_args);
   auto *coarse = sbtool::add_coarse_command(app, coarse_args);
+  auto *stress = sbtool::add_stress_command(app, stress_args);
 
   try {
     app.parse(argc, argv);
@@ -55,6 +57,7 @@ int main(int argc, char **argv)
     if (*forces) return sbtool::run_forces(forces_args);
     if (*table) return sbtool::run_table(table_args);
     if (*coarse) return sbtool::run_coarse(coarse_args);
+    if (*stress) return sbtool::run_stress(stress_args);
   } catch (const std::exception &e) {
     fmt::print(stderr, "sbtool: error: {}\n", e.what());
     return sbtool::exit_usage;

@@ -161,4 +161,43 @@ TEST_F(SbtoolCli, ForcesPerLayerAndExitCodes)
   EXPECT_CONTAINS(r.output, "the unger fit failed (no_band): flat");
 }
 
+// The block twice (two snapshots): plain bins give back the virial sum f . l = n_pairs f s as
+// the pressure integrated over the cell, and the JSON's layers carry it.
+TEST_F(SbtoolCli, StressIntegratesToTheVirial)
+{
+  const auto run_dir = dir_ / "kc50";
+  write_block_run(run_dir, 0.05);
+  std::ifstream p(run_dir / "particles.1000.dump"), c(run_dir / "contacts.1000.dump");
+  std::string ps{std::istreambuf_iterator<char>(p), {}}, cs{std::istreambuf_iterator<char>(c), {}};
+  for (auto *text : {&ps, &cs}) text->replace(text->find("\n1000\n"), 6, "\n2000\n");
+  splitbottom::test::write_text(run_dir / "particles.2000.dump", ps);
+  splitbottom::test::write_text(run_dir / "contacts.2000.dump", cs);
+  const std::string base = "stress --run '" + run_dir.string() + "'";
+  auto r = run(base + " --skip-angle 0 --width 0 --out '" + path("s.csv") + "' --json '" +
+               path("s.json") + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_CONTAINS(r.output, "2 snapshots");
+  const auto j = nlohmann::json::parse(std::ifstream(path("s.json")));
+  const auto &layers = j["layers"];
+  ASSERT_GE(layers.size(), 2u);
+  const double hz = layers[1]["z_m"].get<double>() - layers[0]["z_m"].get<double>();
+  const double Ri = 0.0147, Ro = 0.11, pi = std::acos(-1.0); // the paper's cell, scale 1
+  double trace_volume = 0.0;
+  for (const auto &l : layers)
+    trace_volume += 3.0 * l["pressure_Pa"].get<double>() * pi * (Ro * Ro - Ri * Ri) * hz;
+  const int n = 5;
+  const double virial = 3.0 * n * n * (n - 1) * kForce * (2 * kA - kDelta);
+  EXPECT_NEAR(trace_volume / virial, 1.0, 1e-6);
+  EXPECT_TRUE(fs::exists(path("s.csv")));
+  EXPECT_FALSE(fs::exists(path("s.csv.part")));
+
+  // one snapshot (steps 1000 and 2000 are 0.05 and 0.1 rad) is not enough for errors; a fine
+  // cell beyond half the width is refused
+  r = run(base + " --skip-angle 0.08 --out '" + path("t.csv") + "'");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_CONTAINS(r.output, "1 snapshot(s) after 0.08 rad");
+  EXPECT_FALSE(fs::exists(path("t.csv")));
+  EXPECT_EQ(run(base + " --fine 0.7 --out '" + path("t.csv") + "'").exit_code, 2);
+}
+
 } // namespace

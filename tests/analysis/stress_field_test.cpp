@@ -175,6 +175,64 @@ TEST(StressField, ProjectsOnTheCylindricalBasis)
   }
 }
 
+// Layer means by hand: two radial cells weighted by their radius (the ring's volume), the weight
+// above from the rows above plus half the row's own.
+TEST(StressField, LayerMeansAndTheWeightAbove)
+{
+  StressField f;
+  f.options = cells(2, 3, 0.0);
+  f.options.grid.r_min_m = 0.01;
+  f.options.grid.r_max_m = 0.03;  // cell centres 0.015 and 0.025 m
+  f.options.grid.z_max_m = 0.003; // rows 1 mm high
+  const std::size_t n = 6;
+  f.density_kg_per_m3 = {1000, 2000, 1000, 2000, 500, 500};
+  f.pressure_Pa = {3, 5, 2, 2, 1, 1};
+  f.pressure_error_Pa.assign(n, 0.0);
+  for (std::size_t a = 0; a < kStressComponents; ++a) {
+    f.contact_Pa[a].assign(n, 0.0);
+    f.kinetic_Pa[a].assign(n, 0.0);
+  }
+  f.contact_Pa[2] = {6, 9, 0, 0, 0, 0};
+  f.kinetic_Pa[2] = {0, 3, 0, 0, 0, 0};
+  const double g = 10.0;
+  const auto rows = layer_means(f, g);
+  ASSERT_EQ(rows.size(), 3u);
+  const double w1 = 0.015 / 0.04, w2 = 0.025 / 0.04;
+  EXPECT_NEAR(rows[0].density_kg_per_m3, 1000 * w1 + 2000 * w2, 1e-9);
+  EXPECT_NEAR(rows[0].pressure_Pa, 3 * w1 + 5 * w2, 1e-12);
+  EXPECT_NEAR(rows[0].sigma_zz_Pa, 6 * w1 + 12 * w2, 1e-12);
+  EXPECT_NEAR(rows[0].contact_pressure_Pa, (6 * w1 + 9 * w2) / 3, 1e-12);
+  EXPECT_NEAR(rows[0].kinetic_pressure_Pa, 3 * w2 / 3, 1e-12);
+  const double rho0 = 1000 * w1 + 2000 * w2;
+  EXPECT_NEAR(rows[2].weight_above_Pa, 0.5 * g * 500 * 1e-3, 1e-9);
+  EXPECT_NEAR(rows[0].weight_above_Pa, g * 1e-3 * (500 + rho0 + 0.5 * rho0), 1e-9);
+  EXPECT_THROW(layer_means(f, 0.0), std::invalid_argument);
+}
+
+// Two glued grains touching are a wall against a wall: left out unless asked for.
+TEST(StressField, LeavesOutContactsBetweenWallGrains)
+{
+  const double a = 5e-4;
+  ParticleFrame f;
+  push_grain(f, 0.03, 0.0, 0.009, 0.0, 0.0, 0.0);
+  ContactSet set;
+  set.frames = 1;
+  auto c = test::make_contact({0.03, 0.0, 0.009}, {0, 0, 1}, 1e-3, a);
+  c.id1 = 7;
+  c.id2 = 8;
+  set.contacts.push_back(c);
+  set.grains.push_back(test::make_grain(7, {0.03, 0.0, 0.009 + a}, a, 1, 2));
+  set.grains.push_back(test::make_grain(8, {0.03, 0.0, 0.009 - a}, a, 1, 3));
+  auto o = cells(4, 3, 0.0);
+  auto field = coarse_grain_stress({f}, {set}, o);
+  EXPECT_EQ(field.wall_pairs_skipped, 1u);
+  EXPECT_EQ(field.contact_samples, 0u);
+  set.grains[1].type = 1; // a mobile grain against the wall counts
+  field = coarse_grain_stress({f}, {set}, o);
+  EXPECT_EQ(field.wall_pairs_skipped, 0u);
+  EXPECT_EQ(field.contact_samples, o.branch_points);
+}
+
 TEST(StressField, BadInputIsNamed)
 {
   ParticleFrame f;

@@ -4,9 +4,14 @@
 
 #include <splitbottom/axisymmetric_fields.hpp>
 #include <splitbottom/chunk_io.hpp>
+#include <splitbottom/contact_sample.hpp>
+#include <splitbottom/run_info.hpp>
+#include <splitbottom/run_snapshots.hpp>
+#include <splitbottom/stress_field.hpp>
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -147,6 +152,53 @@ TEST_F(TinyScene, SurfaceSpinsUpAcrossTheSplit)
   // the step lies between Ri and Rs: low on the inner half, high beyond the split
   EXPECT_LT(mid_lo, 0.5);
   EXPECT_GT(mid_hi, 0.5);
+}
+
+// Momentum balance on the run's own contacts: halfway up, the coarse-grained sigma_zz carries the
+// weight of the grains above (less what the walls hold by friction), and the flow is quasi-static
+// (kinetic stress a small part of the pressure).
+TEST_F(TinyScene, StressFieldCarriesTheWeight)
+{
+  const auto info = splitbottom::read_run_info(run());
+  const splitbottom::RunSnapshots snapshots(run());
+  std::vector<splitbottom::ParticleFrame> frames;
+  std::vector<splitbottom::ContactSet> contacts;
+  const auto particle_steps = snapshots.particle_steps();
+  for (const auto step : snapshots.contact_steps()) {
+    if (step == 0 || !std::binary_search(particle_steps.begin(), particle_steps.end(), step))
+      continue;
+    frames.push_back(snapshots.particles(step));
+    contacts.push_back(splitbottom::make_contact_set(snapshots.contacts(step), frames.back()));
+  }
+  ASSERT_GE(frames.size(), 2u);
+  double a = 0.0, z_top = 0.0;
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < frames.back().size(); ++i)
+    if (frames.back().type[i] == 1) {
+      a += frames.back().radius_m[i];
+      z_top = std::max(z_top, frames.back().z_m[i]);
+      ++n;
+    }
+  a /= static_cast<double>(n);
+  splitbottom::StressFieldOptions options;
+  auto &o = options.grid;
+  o.r_min_m = info.cell.inner_radius_m;
+  o.r_max_m = info.cell.outer_radius_m;
+  o.n_r = static_cast<std::size_t>(std::round((o.r_max_m - o.r_min_m) / a));
+  o.n_z = static_cast<std::size_t>(std::ceil((z_top + 2 * a) / a));
+  o.z_max_m = static_cast<double>(o.n_z) * a;
+  o.width_m = a;
+  o.fine_cell_m = a / 4;
+  const auto field = splitbottom::coarse_grain_stress(frames, contacts, options);
+  const auto layers = splitbottom::layer_means(field, 9.81);
+  const double H = info.cell.nominal_filling_height_m;
+  const auto mid = *std::min_element(layers.begin(), layers.end(), [&](auto &x, auto &y) {
+    return std::abs(x.z_m - 0.5 * H) < std::abs(y.z_m - 0.5 * H);
+  });
+  // measured 1.002 (tiny), 1.03-1.04 at half scale
+  EXPECT_GT(mid.sigma_zz_Pa, 0.9 * mid.weight_above_Pa);
+  EXPECT_LT(mid.sigma_zz_Pa, 1.1 * mid.weight_above_Pa);
+  EXPECT_LT(mid.kinetic_pressure_Pa, 0.02 * mid.pressure_Pa);
 }
 
 TEST(SceneDecks, BadKnobsStopBeforeRunning)

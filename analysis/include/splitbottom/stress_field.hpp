@@ -33,12 +33,17 @@ const char *to_string(StressComponent c);
 struct StressFieldOptions {
   CoarseGrainOptions grid; // cells, kernel; `type` selects the grains of the kinetic part
   std::size_t branch_points = 4;
+  // Leave out contacts between two grains not of grid.type (two glued wall grains: their forces
+  // act on nothing that moves; at the split the static and the rotating layer grind past each
+  // other and make large forces there).
+  bool skip_wall_pairs = true;
 };
 
 struct StressField {
   StressFieldOptions options;
   std::size_t snapshots = 0;
   std::size_t grain_samples = 0, contact_samples = 0; // summed over the snapshots
+  std::size_t wall_pairs_skipped = 0;                 // contacts, summed over the snapshots
   // n_r x n_z values, r fastest (index ir + n_r * iz), as in CoarseGrainedField.
   std::vector<double> density_kg_per_m3;
   std::vector<double> v_r_m_per_s, omega_rad_per_s, v_z_m_per_s; // the mean velocity field V
@@ -65,5 +70,21 @@ struct StressField {
 StressField coarse_grain_stress(const std::vector<ParticleFrame> &particles,
                                 const std::vector<ContactSet> &contacts,
                                 const StressFieldOptions &options);
+
+// One height row of the field, averaged over the row's volume (all radial cells). In a static
+// packing its sigma_zz carries the weight of the grains above, g int_z^top rho dz', less what the
+// cylinders hold by friction (Janssen).
+struct StressLayer {
+  double z_m = 0.0;
+  double density_kg_per_m3 = 0.0;
+  double pressure_Pa = 0.0;
+  double pressure_error_Pa = 0.0; // from the cells' errors taken as independent: a lower bound
+  double contact_pressure_Pa = 0.0, kinetic_pressure_Pa = 0.0;
+  double sigma_zz_Pa = 0.0;
+  double weight_above_Pa = 0.0; // g int_z^top rho dz', rows above plus half this one
+};
+
+// Throws std::invalid_argument for g <= 0.
+std::vector<StressLayer> layer_means(const StressField &field, double gravity_m_per_s2);
 
 } // namespace splitbottom

@@ -1,0 +1,33 @@
+#pragma once
+
+// Internal to sbtool: the (r, z) cells and kernel that `coarse` and `stress` share, from the run's
+// cell and its grains.
+
+#include "commands.hpp"
+
+#include "splitbottom/coarse_graining.hpp"
+#include "splitbottom/dump_io.hpp"
+#include "splitbottom/run_info.hpp"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace sbtool {
+
+void add_cell_grid_options(CLI::App &cmd, CellGridArgs &args);
+
+// Cells of bin_radii mean radii of the mobile grains (type 1) of the last frame, from Ri to Ro
+// and from the bottom to two radii above the highest grain. Throws std::runtime_error when that
+// frame has no mobile grains.
+splitbottom::CoarseGrainOptions cell_grid(const splitbottom::RunInfo &info,
+                                          const std::vector<splitbottom::ParticleFrame> &frames,
+                                          const CellGridArgs &args);
+
+// The steps after skip_angle_rad of rotation; at least two (for the errors), or
+// std::runtime_error.
+std::vector<std::int64_t> steps_after(const splitbottom::RunInfo &info,
+                                      const std::vector<std::int64_t> &steps, double skip_angle_rad,
+                                      const std::string &run);
+
+} // namespace sbtool
