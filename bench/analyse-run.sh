@@ -7,7 +7,9 @@
 # Writes, into DEST (replaced only when the analysis succeeded, so nothing half-written is left):
 #   scene.env (the run's, the packing by name only), fields.json, profile.csv (sbtool fields),
 #   fit.json, band.csv (sbtool fit), bond.json (sbtool bond), forces.json (sbtool forces, inside
-#   the band), bands.png (Rc(z), W(z) with the Unger and Ries fits), and the tools' output *.txt.
+#   the band), stress.json and stress.png (sbtool stress: layer means of the stress field against
+#   the weight above, pressure map), bands.png (Rc(z), W(z) with the Unger and Ries fits), and
+#   the tools' output *.txt.
 # The profile and the snapshots before `skip-angle` rad of rotation are left out. --coarse: the
 # profile comes from the particle snapshots coarse-grained with a Gaussian of WIDTH mean radii
 # (sbtool coarse) instead of the deck's fix ave/chunk bins (H still comes from those).
@@ -16,7 +18,7 @@
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 sbtool=${SBTOOL:-${SPLITBOTTOM_BUILD_DIR:-$here/../build}/analysis/sbtool}
-[[ $# -ge 2 ]] || { sed -n '2,17p' "$0" | sed 's/^# \{0,1\}//' >&2; exit 2; }
+[[ $# -ge 2 ]] || { sed -n '2,19p' "$0" | sed 's/^# \{0,1\}//' >&2; exit 2; }
 run=$1 dest=$2; shift 2
 skip_angle=0.1 zmin=0.1 zmax=0.9 forces=1 coarse=
 while [[ $# -gt 0 ]]; do
@@ -60,6 +62,10 @@ if [[ $status -le 1 ]]; then
     "$sbtool" forces --run "$run" --all --skip-angle "$skip_angle" --fit "$tmp/fit.json" \
       --select inside --json "$tmp/forces.json" >"$tmp/forces.txt" 2>&1 || rm -f "$tmp/forces.json"
   fi
+  "$sbtool" stress --run "$run" --skip-angle "$skip_angle" --out "$tmp/stress.csv" \
+    --json "$tmp/stress.json" --plot "$tmp/stress.png" >"$tmp/stress.txt" 2>&1 ||
+    rm -f "$tmp/stress.json"
+  rm -f "$tmp/stress.csv" # one line per cell: regenerated in seconds, not kept
   "$sbtool" plot --profile "$tmp/profile.csv" --H "$H" --Rs "$Rs" --zmin "$zmin" --zmax "$zmax" \
     --what bands --out "$tmp/bands.png" >/dev/null 2>&1 || true
 fi

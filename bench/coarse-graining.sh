@@ -5,9 +5,12 @@
 #   bench/coarse-graining.sh [RUN] [--rounds 3]
 #
 # RUN: a run folder of inputs/run-scene (default: the campaign's half scene, kc = 0). For each
-# Gaussian width (0 = plain bins, 0.5, 1, 2 mean radii) `sbtool coarse` reports its own
-# throughput; rounds interleave the widths and the median counts. Then `sbtool fit` (erf per
-# height, Unger, Ries) on the profile of `sbtool fields`. Writes bench/results/coarse-graining.txt.
+# Gaussian width (0 = plain bins, 0.5, 1, 2 mean radii), with the kernel evaluated per grain
+# (--fine 0) and convolved on a fine grid of w/4 cells (--fine 0.25), `sbtool coarse` reports its
+# own throughput (one core); so does `sbtool stress` (grains and contact branch points, four per
+# contact, at w = a). Rounds interleave the variants and the median counts. Then `sbtool fit` (erf
+# per height, Unger, Ries) on the profile of `sbtool fields`. Writes
+# bench/results/coarse-graining.txt.
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 root=$(cd "$here/.." && pwd)
@@ -24,11 +27,17 @@ done
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 declare -A rate
-widths="0 0.5 1 2"
+variants="0:0 0.5:0 0.5:0.25 1:0 1:0.25 2:0 2:0.25"
 for round in $(seq 1 "$rounds"); do
-  for w in $widths; do
-    line=$("$sbtool" coarse --run "$run" --width "$w" --skip-angle 0 --out "$work/cg.csv")
-    rate[$w]+="$(echo "$line" | sed -n 's/.*: \([0-9.e+]*\) grain samples\/s.*/\1/p') "
+  for v in $variants; do
+    line=$("$sbtool" coarse --run "$run" --width "${v%%:*}" --fine "${v##*:}" --skip-angle 0 \
+      --out "$work/cg.csv")
+    rate[$v]+="$(echo "$line" | sed -n 's/.*: \([0-9.e+]*\) grain samples\/s.*/\1/p') "
+  done
+  for fine in 0 0.25; do
+    line=$("$sbtool" stress --run "$run" --width 1 --fine "$fine" --skip-angle 0 \
+      --out "$work/stress.csv" | sed -n 2p)
+    rate[stress:$fine]+="$(echo "$line" | sed -n 's/.*(\([0-9.e+]*\) samples\/s).*/\1/p') "
   done
 done
 median() { tr ' ' '\n' | sed '/^$/d' | sort -g | awk '{ v[NR] = $1 } END { print v[int((NR + 1) / 2)] }'; }
@@ -43,15 +52,19 @@ for round in $(seq 1 "$rounds"); do
   t1=$(date +%s.%N)
   fit_times+=("$(awk -v a="$t0" -v b="$t1" 'BEGIN { printf "%.3f", b - a }')")
 done
-base=$(echo "${rate[0]}" | median)
+base=$(echo "${rate[0:0]}" | median)
 report=$root/bench/results/coarse-graining.txt
 {
   echo "# bench/coarse-graining.sh <half scene, kc = 0> --rounds $rounds (one core; $(grep -c . "$work/profile.csv") profile cells)"
-  printf '%-22s %16s %12s\n' "kernel" "grain samples/s" "vs bins"
-  for w in $widths; do
-    m=$(echo "${rate[$w]}" | median)
-    label=$([[ $w == 0 ]] && echo "plain bins" || echo "Gaussian w = $w a")
-    printf '%-22s %16.3g %12.2f\n' "$label" "$m" "$(awk -v a="$m" -v b="$base" 'BEGIN { print a / b }')"
+  printf '%-40s %16s %12s\n' "kernel" "samples/s" "vs bins"
+  for v in $variants stress:0 stress:0.25; do
+    m=$(echo "${rate[$v]}" | median)
+    w=${v%%:*} fine=${v##*:}
+    how=$([[ $fine == 0 ]] && echo "per grain" || echo "fine grid w/4")
+    if [[ $w == stress ]]; then label="stress (w = a, $how)"
+    elif [[ $w == 0 ]]; then label="plain bins"
+    else label="Gaussian w = $w a, $how"; fi
+    printf '%-40s %16.3g %12.2f\n' "$label" "$m" "$(awk -v a="$m" -v b="$base" 'BEGIN { print a / b }')"
   done
   echo "all fits (erf per height, Unger, Ries), median of $rounds: $(printf '%s\n' "${fit_times[@]}" | sort -g | sed -n "$(( (rounds + 1) / 2 ))p") s (process included)"
 } | tee "$report"

@@ -239,7 +239,8 @@ std::vector<std::vector<double>> AxisymmetricKernel::take()
   const std::size_t F = n_fields_, nr = o_.n_r, nz = o_.n_z;
   if (mode_ == Mode::grid) {
     // along r onto the cells, for every fine row; then along z
-    std::vector<double> rows(nfz_ * nr * F, 0.0);
+    auto &rows = rows_;
+    rows.assign(nfz_ * nr * F, 0.0);
     for (std::size_t jz = 0; jz < nfz_; ++jz) {
       const double *fine_row = &fine_[jz * nfr_ * F];
       for (std::size_t k = 0; k < nr; ++k) {

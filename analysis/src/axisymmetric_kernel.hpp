@@ -51,6 +51,7 @@ class AxisymmetricKernel {
   enum class Mode { binned, direct, grid } mode_;
   std::vector<double> out_;  // cells x F, interleaved (cell * F + f) while accumulating
   std::vector<double> fine_; // fine cells x F (grid mode)
+  std::vector<double> rows_; // fine rows x cells x F: the fine grid convolved along r
   // direct mode: both axes' kernels, and their values on the cells a sample reaches
   struct DirectAxes;
   std::unique_ptr<DirectAxes> direct_;

@@ -36,9 +36,9 @@ struct Sums {
   std::vector<double> mass, mass_omega;
 };
 
-Sums sums(const ParticleFrame &f, const CoarseGrainOptions &o, std::size_t &used)
+Sums sums(const ParticleFrame &f, const CoarseGrainOptions &o, detail::AxisymmetricKernel &kernel,
+         std::size_t &used)
 {
-  detail::AxisymmetricKernel kernel(o, 2);
   for (std::size_t i = 0; i < f.size(); ++i) {
     if (o.type != 0 && f.type[i] != o.type) continue;
     const double x = f.x_m[i], y = f.y_m[i];
@@ -75,9 +75,10 @@ CoarseGrainedField coarse_grain(const std::vector<ParticleFrame> &snapshots,
   out.options = options;
   const std::size_t cells = options.n_r * options.n_z;
   std::vector<Sums> per;
+  detail::AxisymmetricKernel kernel(options, 2);
   for (const auto &f : snapshots) {
     std::size_t used = 0;
-    per.push_back(sums(f, options, used));
+    per.push_back(sums(f, options, kernel, used));
     if (used == 0)
       throw std::invalid_argument(fmt::format("coarse_grain: {} (step {}) has no grain of type "
                                               "{} in the domain",
