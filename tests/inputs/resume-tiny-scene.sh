@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # An interrupted shear continues from its last restart file: run the tiny scene in two segments
-# (--var segment_angle) and compare with the same run in one go. And a bad knob stops run-scene
-# before anything runs.
+# (--var segment_angle) and compare with the same run in one go, with a newer restart file cut
+# short (a run killed while writing it) in the way. And a bad knob stops run-scene before
+# anything runs.
 #
 #   resume-tiny-scene.sh <inputs/run-scene> <folder with packings/ of the tiny scene> <work folder>
 set -euo pipefail
@@ -27,9 +28,13 @@ status=0
 [[ ! -e $work/two/tiny/kc10 ]] || fail "an unfinished run was moved into place"
 partial=$(ls -d "$work"/two/tiny/.kc10-*.partial)
 ls "$partial"/shear.*.restart >/dev/null || fail "no restart file in $partial"
+good=$(ls "$partial" | sed -n 's/^shear\.\([0-9]*\)\.restart$/\1/p' | sort -n | tail -n 1)
+head -c 20000 "$partial/shear.$good.restart" >"$partial/shear.$((good * 2)).restart"
 "$run_scene" "${knobs[@]}" --var segment_angle=0.025 --out "$work/two" >"$work/two-2.txt" 2>&1 ||
   { cat "$work/two-2.txt"; fail "second segment"; }
-grep -q 'continuing the tiny run with kc = 10 from step' "$work/two-2.txt" || fail "did not continue"
+grep -q "continuing the tiny run with kc = 10 from step $good " "$work/two-2.txt" ||
+  fail "did not continue from step $good: $(grep continuing "$work/two-2.txt")"
+grep -q "shear.$((good * 2)).restart cannot be read" "$work/two-2.txt" || fail "the cut restart file was not reported"
 a=$work/one/tiny/kc10 b=$work/two/tiny/kc10
 grep -qx 'shear_segments=2' "$b/scene.env" || fail "scene.env does not count two segments"
 [[ ! -e $partial ]] || fail "the partial folder was left behind"
