@@ -36,8 +36,6 @@ tmp=$(mktemp -d "$(dirname "$dest")/.$(basename "$dest")-XXXXXX")
 trap 'rm -rf "$tmp"' EXIT
 # the packing's path names this machine's folders: keep its name only
 sed 's|^packing=.*/|packing=|' "$run/scene.env" >"$tmp/scene.env"
-scale=$(sed -n 's/^scale=//p' "$run/scene.env")
-Rs=$(awk -v s="$scale" 'BEGIN {printf "%.10g", 0.085 * s}')
 status=0
 "$sbtool" fields --run "$run" --skip-angle "$skip_angle" --out "$tmp/profile.csv" \
   --json "$tmp/fields.json" >"$tmp/fields.txt" 2>&1 || status=$?
@@ -46,7 +44,7 @@ if [[ $status -eq 0 && -n $coarse ]]; then
     --out "$tmp/profile.csv" >"$tmp/coarse.txt" 2>&1 || status=$?
 fi
 if [[ $status -eq 0 ]]; then
-  "$sbtool" fit --profile "$tmp/profile.csv" --H auto --fields "$tmp/fields.json" --Rs "$Rs" \
+  "$sbtool" fit --profile "$tmp/profile.csv" --H auto --fields "$tmp/fields.json" --Rs auto \
     --zmin "$zmin" --zmax "$zmax" --csv "$tmp/band.csv" --json "$tmp/fit.json" >"$tmp/fit.txt" 2>&1 ||
     status=$?
 fi
@@ -57,7 +55,9 @@ if [[ $status -le 1 ]]; then
   [[ $s -le 1 ]] || status=$s
 fi
 if [[ $status -le 1 ]]; then
+  # H and Rs as the fit used them
   H=$(sed -n 's/.*"H_m": *\([-0-9.eE+]*\).*/\1/p' "$tmp/fields.json" | head -n 1)
+  Rs=$(sed -n 's/.*"split_radius_m": *\([-0-9.eE+]*\).*/\1/p' "$tmp/fields.json" | head -n 1)
   if [[ -n $forces ]]; then
     "$sbtool" forces --run "$run" --all --skip-angle "$skip_angle" --fit "$tmp/fit.json" \
       --select inside --json "$tmp/forces.json" >"$tmp/forces.txt" 2>&1 || rm -f "$tmp/forces.json"

@@ -42,12 +42,10 @@ for round in $(seq 1 "$rounds"); do
 done
 median() { tr ' ' '\n' | sed '/^$/d' | sort -g | awk '{ v[NR] = $1 } END { print v[int((NR + 1) / 2)] }'; }
 "$sbtool" fields --run "$run" --out "$work/profile.csv" --json "$work/fields.json" >/dev/null
-scale=$(sed -n 's/^scale=//p' "$run/scene.env")
-Rs=$(awk -v s="$scale" 'BEGIN {printf "%.10g", 0.085 * s}')
 fit_times=()
 for round in $(seq 1 "$rounds"); do
   t0=$(date +%s.%N)
-  "$sbtool" fit --profile "$work/profile.csv" --H auto --fields "$work/fields.json" --Rs "$Rs" \
+  "$sbtool" fit --profile "$work/profile.csv" --H auto --fields "$work/fields.json" --Rs auto \
     --zmin 0.1 --zmax 0.9 >/dev/null || true
   t1=$(date +%s.%N)
   fit_times+=("$(awk -v a="$t0" -v b="$t1" 'BEGIN { printf "%.3f", b - a }')")

@@ -7,12 +7,11 @@ LMP=${LMP:-$lroot/bin/lmp}
 export LAMMPS_PLUGIN_PATH=${LAMMPS_PLUGIN_PATH:-$build/plugins}
 [[ -x $LMP ]] || { echo "$(basename "$0"): lmp not found at '$LMP' (build the project)" >&2; exit 2; }
 
-# The cell scale of a named scene (as inputs/run-scene).
+# The cell scale of a named scene, as inputs/run-scene defines it.
 scene_scale() {
-  case $1 in
-    tiny) echo 0.25 ;; small) echo 0.3333 ;; half) echo 0.5 ;; paper) echo 1.0 ;;
-    *) echo "$(basename "$0"): unknown scene '$1' (tiny, small, half, paper)" >&2; return 2 ;;
-  esac
+  local knobs
+  knobs=$("$root/inputs/run-scene" --scene "$1" --describe) || return 2
+  sed -n 's/^scale=//p' <<<"$knobs"
 }
 
 # short_shear DIR RANKS SCALE PACKING KC ANGLE [-var NAME VALUE ...]: in.shear from the packing

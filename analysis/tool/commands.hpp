@@ -23,7 +23,7 @@ struct FitArgs {
   std::string profile;
   std::string H;           // a height in m, or "auto": take it from fields_json
   std::string fields_json; // written by `sbtool fields --json`
-  double Rs_m = 0.0;
+  std::string Rs;          // a radius in m, or "auto": the cell's, from fields_json
   double zmin_over_H = 0.1;
   double zmax_over_H = 1.0;
   bool absolute_sigma = false;

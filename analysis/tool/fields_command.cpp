@@ -6,6 +6,7 @@
 #include "splitbottom/run_info.hpp"
 
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include <cstdio>
 #include <filesystem>
@@ -129,7 +130,17 @@ int run_fields(const FieldsArgs &args)
   if (!args.json_out.empty()) {
     std::ofstream out(args.json_out);
     if (!out) throw std::runtime_error(fmt::format("{}: cannot open for writing", args.json_out));
-    out << splitbottom::axisymmetric_fields_json(fields) << '\n';
+    auto j = nlohmann::json::parse(splitbottom::axisymmetric_fields_json(fields));
+    // the cell's radii, for `fit --Rs auto`, when the run folder says its scale (scene.env)
+    if (!args.run.empty() &&
+        std::filesystem::exists(std::filesystem::path(args.run) / "scene.env")) {
+      const auto cell = splitbottom::read_run_info(args.run).cell;
+      j["cell"] = {{"inner_radius_m", cell.inner_radius_m},
+                   {"split_radius_m", cell.split_radius_m},
+                   {"outer_radius_m", cell.outer_radius_m},
+                   {"nominal_filling_height_m", cell.nominal_filling_height_m}};
+    }
+    out << j.dump(2) << '\n';
   }
 
   // With the profile on standard output the summary goes to standard error.

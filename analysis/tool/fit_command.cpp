@@ -6,6 +6,7 @@
 #include "splitbottom/profile_io.hpp"
 
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include <cstdio>
 #include <fstream>
@@ -26,8 +27,8 @@ std::ofstream open_output(const std::string &path)
 double filling_height(const FitArgs &args)
 {
   if (args.H != "auto") {
-    if (!args.fields_json.empty())
-      throw std::runtime_error("--fields is only read with --H auto; give one or the other");
+    if (!args.fields_json.empty() && args.Rs != "auto")
+      throw std::runtime_error("--fields is only read with --H auto or --Rs auto");
     return std::stod(args.H); // validated as a positive number by the option
   }
   if (args.fields_json.empty())
@@ -38,6 +39,23 @@ double filling_height(const FitArgs &args)
                                          args.fields_json, splitbottom::to_string(h.status),
                                          h.reason));
   return h.H_m;
+}
+
+// --Rs as a number, or with --Rs auto the split radius of the cell in the fields JSON.
+double split_radius(const FitArgs &args)
+{
+  if (args.Rs != "auto") return std::stod(args.Rs); // validated as a positive number
+  if (args.fields_json.empty())
+    throw std::runtime_error("--Rs auto needs --fields FIELDS.json (from `sbtool fields --run`)");
+  std::ifstream in(args.fields_json);
+  if (!in) throw std::runtime_error(fmt::format("{}: cannot open", args.fields_json));
+  const auto j = nlohmann::json::parse(in, nullptr, false);
+  if (j.is_discarded() || !j.contains("cell") || !j["cell"].contains("split_radius_m") ||
+      !j["cell"]["split_radius_m"].is_number())
+    throw std::runtime_error(fmt::format("{}: no cell.split_radius_m for --Rs auto (written by "
+                                         "`sbtool fields --run` for a finished run)",
+                                         args.fields_json));
+  return j["cell"]["split_radius_m"].get<double>();
 }
 
 } // namespace
@@ -60,8 +78,11 @@ CLI::App *add_fit_command(CLI::App &app, FitArgs &args)
       ->required()
       ->check(height_value);
   cmd->add_option("--fields", args.fields_json,
-                  "Fields JSON written by `sbtool fields --json`, the source of --H auto");
-  cmd->add_option("--Rs", args.Rs_m, "Split radius [m]")->required()->check(CLI::PositiveNumber);
+                  "Fields JSON written by `sbtool fields --json`, the source of --H auto and "
+                  "--Rs auto");
+  cmd->add_option("--Rs", args.Rs, "Split radius [m], or 'auto' for the run's (needs --fields)")
+      ->required()
+      ->check(height_value);
   cmd->add_option("--zmin", args.zmin_over_H, "Lowest z/H fitted")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 1.0));
@@ -90,7 +111,7 @@ int run_fit(const FitArgs &args)
 
   splitbottom::BandAnalysisOptions options;
   options.H_m = H_m;
-  options.Rs_m = args.Rs_m;
+  options.Rs_m = split_radius(args);
   options.zmin_over_H = args.zmin_over_H;
   options.zmax_over_H = args.zmax_over_H;
   options.bootstrap_resamples = args.bootstrap;
@@ -102,6 +123,7 @@ int run_fit(const FitArgs &args)
 
   fmt::print("profile: {} ({} samples)\n", args.profile, profile.size());
   if (args.H == "auto") fmt::print("H = {} m (from {})\n", H_m, args.fields_json);
+  if (args.Rs == "auto") fmt::print("Rs = {} m (from {})\n", options.Rs_m, args.fields_json);
   fmt::print("{}", splitbottom::band_analysis_summary(analysis));
 
   if (!args.csv_out.empty()) {

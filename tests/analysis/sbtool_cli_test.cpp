@@ -291,6 +291,20 @@ TEST_F(SbtoolCli, FieldsThenFitWithAutoH)
   const auto j = nlohmann::json::parse(in);
   EXPECT_NEAR(j["H_m"].get<double>(), 0.0365, 1e-9);
   EXPECT_NEAR(j["unger"]["parameters"]["beta"]["value"].get<double>(), 2.3, 0.05) << j.dump(2);
+
+  // --Rs auto: the chunks alone do not say the cell; a run's fields JSON does
+  r = run("fit --profile '" + profile + "' --H auto --fields '" + fields + "' --Rs auto");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("no cell.split_radius_m for --Rs auto"), std::string::npos) << r.output;
+  auto with_cell = fj;
+  with_cell["cell"] = {{"split_radius_m", 0.085}};
+  write_file(path("cell.json"), with_cell.dump());
+  r = run("fit --profile '" + profile + "' --H auto --fields '" + path("cell.json") +
+          "' --Rs auto --json '" + path("fit-auto.json") + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("Rs = 0.085 m (from"), std::string::npos) << r.output;
+  std::ifstream in_auto(path("fit-auto.json"));
+  EXPECT_EQ(nlohmann::json::parse(in_auto)["unger"], j["unger"]);
 }
 
 TEST_F(SbtoolCli, FieldsSkipsByTime)
