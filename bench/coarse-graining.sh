@@ -32,6 +32,7 @@ for round in $(seq 1 "$rounds"); do
   for v in $variants; do
     line=$("$sbtool" coarse --run "$run" --width "${v%%:*}" --fine "${v##*:}" --skip-angle 0 \
       --out "$work/cg.csv")
+    echo "$line" >"$work/coarse.txt"
     rate[$v]+="$(echo "$line" | sed -n 's/.*: \([0-9.e+]*\) grain samples\/s.*/\1/p') "
   done
   for fine in 0 0.25; do
@@ -53,7 +54,7 @@ done
 base=$(echo "${rate[0:0]}" | median)
 report=$root/bench/results/coarse-graining.txt
 {
-  echo "# bench/coarse-graining.sh <half scene, kc = 0> --rounds $rounds (one core; $(grep -c . "$work/profile.csv") profile cells)"
+  echo "# bench/coarse-graining.sh ${run#"$root"/} --rounds $rounds (one core; $(cut -d, -f1-2 "$work/coarse.txt") per variant; $(grep -c . "$work/profile.csv") profile cells)"
   printf '%-40s %16s %12s\n' "kernel" "samples/s" "vs bins"
   for v in $variants stress:0 stress:0.25; do
     m=$(echo "${rate[$v]}" | median)
