@@ -37,7 +37,7 @@ struct Sums {
 };
 
 Sums sums(const ParticleFrame &f, const CoarseGrainOptions &o, detail::AxisymmetricKernel &kernel,
-         std::size_t &used)
+          std::size_t &used)
 {
   for (std::size_t i = 0; i < f.size(); ++i) {
     if (o.type != 0 && f.type[i] != o.type) continue;

@@ -14,7 +14,8 @@ std::array<double, 3> ContactSample::unit_normal() const
   return {branch_m[0] / d, branch_m[1] / d, branch_m[2] / d};
 }
 
-ContactSet make_contact_set(const ContactFrame &contacts, const ParticleFrame &particles)
+ContactSet make_contact_set(const ContactFrame &contacts, const ParticleFrame &particles,
+                            std::int64_t mobile_type)
 {
   if (contacts.timestep != particles.timestep)
     throw std::runtime_error(fmt::format("{} (step {}) and {} (step {}) are different snapshots",
@@ -37,6 +38,11 @@ ContactSet make_contact_set(const ContactFrame &contacts, const ParticleFrame &p
                       contacts.source, k, contacts.id1[k], contacts.id2[k],
                       i1 == index.end() ? contacts.id1[k] : contacts.id2[k], particles.source));
     const std::size_t p2 = i2->second;
+    if (mobile_type != 0 && particles.type[i1->second] != mobile_type &&
+        particles.type[p2] != mobile_type) {
+      ++set.wall_pairs_left_out;
+      continue;
+    }
     ContactSample c;
     c.id1 = contacts.id1[k];
     c.id2 = contacts.id2[k];
@@ -79,6 +85,7 @@ void append(ContactSet &into, const ContactSet &more)
 {
   into.sources.insert(into.sources.end(), more.sources.begin(), more.sources.end());
   into.frames += more.frames;
+  into.wall_pairs_left_out += more.wall_pairs_left_out;
   into.contacts.insert(into.contacts.end(), more.contacts.begin(), more.contacts.end());
   into.grains.insert(into.grains.end(), more.grains.begin(), more.grains.end());
 }

@@ -7,7 +7,6 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
-#include <unordered_set>
 
 namespace splitbottom {
 namespace {
@@ -218,15 +217,8 @@ StressField coarse_grain_stress(const std::vector<ParticleFrame> &particles,
       cylindrical(dv, dv, e, f.mass_kg[i], q);
       kinetic_kernel.add(e.r, z, q);
     }
-    std::unordered_set<std::int64_t> walls;
-    if (options.skip_wall_pairs && o.type != 0)
-      for (const auto &g : contacts[k].grains)
-        if (g.type != o.type) walls.insert(g.id);
+    out.wall_pairs_left_out += contacts[k].wall_pairs_left_out;
     for (const auto &c : contacts[k].contacts) {
-      if (walls.count(c.id1) && walls.count(c.id2)) {
-        ++out.wall_pairs_skipped;
-        continue;
-      }
       const auto n = c.unit_normal();
       const double back = c.radius2_m - 0.5 * c.overlap_m; // contact point to centre 2
       const Vec x2{c.point_m[0] - n[0] * back, c.point_m[1] - n[1] * back,

@@ -133,6 +133,21 @@ void read_forces(const fs::path &file, SweepRow &row)
         fl.pdf_density.push_back(number(b, "density", file));
         fl.pdf_error.push_back(number(b, "error", file));
       }
+    if (l.contains("directions") && l["directions"].is_object()) {
+      const char *names[3] = {"compressive", "tensile", "neutral"};
+      for (int k = 0; k < 3; ++k) {
+        if (!l["directions"].contains(names[k])) continue;
+        const auto &d = l["directions"][names[k]];
+        auto &out = fl.directions[static_cast<std::size_t>(k)];
+        out.n_contacts = static_cast<std::size_t>(number(d, "n_contacts", file));
+        out.relative_mean_force_N = d.value("relative_mean_force_N", 0.0);
+        if (d.contains("pdf") && d["pdf"].contains("bins"))
+          for (const auto &b : d["pdf"]["bins"]) {
+            out.pdf_f.push_back(0.5 * (number(b, "lo", file) + number(b, "hi", file)));
+            out.pdf_density.push_back(number(b, "density", file));
+          }
+      }
+    }
     row.layers.push_back(std::move(fl));
     if (i == 0) continue; // next to the glued bottom: not in the summary
     const double n = number(l, "n_contacts", file);

@@ -180,7 +180,7 @@ int run_stress(const StressArgs &args)
              what, field.grain_samples, field.contact_samples, seconds,
              static_cast<double>(field.grain_samples + field.contact_samples) /
                  std::max(seconds, 1e-9),
-             field.wall_pairs_skipped);
+             field.wall_pairs_left_out);
   fmt::print("at z = {:.4g} m: p = {:.4g} +- {:.2g} Pa (kinetic part {:.3g}), sigma_zz = {:.4g} "
              "Pa; weight above {:.4g} Pa, sigma_zz / weight = {:.3f}\n",
              probe->z_m, probe->pressure_Pa, probe->pressure_error_Pa, probe->kinetic_pressure_Pa,

@@ -73,6 +73,73 @@ std::string write_sweep_plot(const std::vector<splitbottom::SweepRow> &rows, con
 // with Shaebani's prediction (Fig. 10), <f_pos>, |<f_neg>| (Fig. 11), the attractive fraction
 // (Fig. 12), <delta>/delta^p_max (Fig. 13) against p, and the PDFs of f/<f> of the lowest and
 // the highest kc in the middle layer with their tail fits (Fig. 14).
+// The paper's eigen-direction figures and its tail parameters against Bo: <f_dir> - <f> against
+// p per run (compressive filled, tensile open, neutral crosses; the layers above the lowest),
+// alpha and f0 against Bo, and the direction PDFs of the most cohesive run's middle layer.
+std::string direction_panels(const std::vector<splitbottom::SweepRow> &rows, const fs::path &dir,
+                             const std::string &titles)
+{
+  const fs::path dirs = dir / "directions.dat", tails = dir / "tails.dat",
+                 dpdf = dir / "direction_pdf.dat";
+  std::size_t blocks = 0;
+  const splitbottom::SweepRow *last = nullptr;
+  {
+    auto d = open_file(dirs);
+    for (const auto &r : rows) {
+      if (r.layers.empty()) continue;
+      // the layers above the lowest, as in the table's summary (the lowest touches the bottom)
+      for (std::size_t i = 1; i < r.layers.size(); ++i)
+        if (const auto &x = r.layers[i];
+            x.directions[0].n_contacts + x.directions[1].n_contacts > 0)
+          d << fmt::format("{} {} {} {}\n", x.pressure_Pa, x.directions[0].relative_mean_force_N,
+                           x.directions[1].relative_mean_force_N,
+                           x.directions[2].relative_mean_force_N);
+      d << "\n\n";
+      ++blocks;
+      last = &r;
+    }
+    auto t = open_file(tails);
+    for (const auto &r : rows)
+      if (r.bond_number && r.tail_alpha && r.tail_f0)
+        t << fmt::format("{} {} {} {} {}\n", r.bond_number->value, r.tail_alpha->value,
+                         r.tail_alpha->error, r.tail_f0->value, r.tail_f0->error);
+    auto p = open_file(dpdf);
+    if (last) {
+      const auto &x = last->layers[last->layers.size() / 2];
+      for (const auto &k : x.directions) {
+        for (std::size_t i = 0; i < k.pdf_f.size(); ++i)
+          if (k.pdf_density[i] > 0.0) p << fmt::format("{} {}\n", k.pdf_f[i], k.pdf_density[i]);
+        p << "\n\n";
+      }
+      for (std::size_t i = 0; i < x.pdf_f.size(); ++i)
+        if (x.pdf_density[i] > 0.0) p << fmt::format("{} {}\n", x.pdf_f[i], x.pdf_density[i]);
+    }
+  }
+  std::string s = "set xlabel 'p [Pa]'\nset ylabel '<f_{dir}> - <f> [N]'\n";
+  s += fmt::format("plot for [i=0:{0}] {1} index i using 1:2 with points pt 7 ps 0.7 lc i+1 title "
+                   "word({2}, i+1), for [i=0:{0}] {1} index i using 1:3 with points pt 6 ps 0.7 "
+                   "lc i+1 notitle, for [i=0:{0}] {1} index i using 1:4 with points pt 2 ps 0.7 "
+                   "lc i+1 notitle, 0 with lines lc black notitle\n",
+                   blocks - 1, gp_quote(dirs.string()), gp_quote(titles));
+  s += "set xlabel 'Bo'\nset ylabel 'tail parameter'\nset key top right\nset yrange [1:1.8]\n";
+  s += fmt::format("plot {0} using 1:2:3 with yerrorbars pt 7 title '{{/Symbol a}}', {0} using "
+                   "1:4:5 with yerrorbars pt 5 title 'f_0', 1.6 with lines dt 2 lc 1 title "
+                   "'paper {{/Symbol a}}', 1.4 with lines dt 2 lc 2 title 'paper f_0'\n",
+                   gp_quote(tails.string()));
+  s += "set yrange [*:*]\n";
+  const std::string label = last && last->bond_number
+                                ? fmt::format("Bo={:.2f}", last->bond_number->value)
+                            : last ? fmt::format("kc={:g}", last->kc_N_per_m)
+                                   : std::string("?");
+  s += "set logscale y\nset xlabel 'f/<f>'\nset ylabel 'P(f/<f>)'\n";
+  s += fmt::format("plot {0} index 0 with linespoints pt 7 ps 0.5 title 'compressive, {1}', {0} "
+                   "index 1 with linespoints pt 6 ps 0.5 title 'tensile', {0} index 2 with "
+                   "linespoints pt 2 ps 0.5 title 'neutral', {0} index 3 with lines dt 2 lc black "
+                   "title 'all'\nunset logscale y\n",
+                   gp_quote(dpdf.string()), label);
+  return s;
+}
+
 std::string write_force_plot(const std::vector<splitbottom::SweepRow> &rows, const fs::path &dir)
 {
   const fs::path bond = dir / "bond.dat", layers = dir / "layers.dat", pdf = dir / "pdf.dat";
@@ -134,7 +201,7 @@ std::string write_force_plot(const std::vector<splitbottom::SweepRow> &rows, con
                        blocks - 1, gp_quote(layers.string()), using_, style);
   };
   std::string s = fmt::format("titles = {}\n", gp_quote(titles));
-  s += "set multiplot layout 2,3\nset key top left font ',8'\nset format y '%g'\n";
+  s += "set multiplot layout 3,3\nset key top left font ',8'\nset format y '%g'\n";
   s += "set logscale y\nset xlabel 'k_c [N/m]'\nset ylabel 'Bond number'\n";
   s +=
       fmt::format("plot {0} using 1:($2 > 0 ? $2 : 1/0) with linespoints pt 7 title 'Bo (global)', "
@@ -156,6 +223,7 @@ std::string write_force_plot(const std::vector<splitbottom::SweepRow> &rows, con
   s += each("1:7", "with linespoints pt 7 ps 0.7") + "\n";
   s += "set logscale y\nset xlabel 'f/<f>'\nset ylabel 'P(f/<f>)'\nset key top right\n";
   s += pdf_plot + "\n";
+  s += "unset logscale y\n" + direction_panels(rows, dir, titles);
   s += "unset multiplot\n";
   return s;
 }
@@ -178,7 +246,8 @@ CLI::App *add_table_command(CLI::App &app, TableArgs &args)
   cmd->add_option("--force-plot", args.force_plot_out,
                   "Plot the force statistics of the sweep: Bond numbers against kc, <f> with "
                   "Shaebani's prediction, <f_pos>, <f_neg>, the attractive fraction and "
-                  "<delta>/delta^p_max against p, force PDFs (.png or .svg)");
+                  "<delta>/delta^p_max against p, force PDFs, <f_dir> - <f> per eigen-direction "
+                  "against p, alpha and f0 against Bo, direction PDFs (.png or .svg)");
   cmd->add_option("--gnuplot", args.gnuplot, "gnuplot executable")->capture_default_str();
   return cmd;
 }
@@ -197,7 +266,7 @@ int run_table(const TableArgs &args)
     return job;
   };
   const auto sweep_job = plot_job(args.plot_out, 1200, 900, "sbtool table --plot");
-  const auto force_job = plot_job(args.force_plot_out, 1500, 900, "sbtool table --force-plot");
+  const auto force_job = plot_job(args.force_plot_out, 1500, 1300, "sbtool table --force-plot");
 
   std::vector<splitbottom::SweepRow> rows;
   for (const auto &f : args.folders) rows.push_back(splitbottom::read_sweep_row(f));

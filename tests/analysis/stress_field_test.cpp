@@ -209,27 +209,48 @@ TEST(StressField, LayerMeansAndTheWeightAbove)
   EXPECT_THROW(layer_means(f, 0.0), std::invalid_argument);
 }
 
-// Two glued grains touching are a wall against a wall: left out unless asked for.
+// Two glued grains touching are a wall against a wall: make_contact_set leaves the pair out
+// (and counts it), so the stress has no share of it; a mobile grain against a wall counts.
 TEST(StressField, LeavesOutContactsBetweenWallGrains)
 {
-  const double a = 5e-4;
+  const double a = 5e-4, z = 0.009;
   ParticleFrame f;
-  push_grain(f, 0.03, 0.0, 0.009, 0.0, 0.0, 0.0);
-  ContactSet set;
-  set.frames = 1;
-  auto c = test::make_contact({0.03, 0.0, 0.009}, {0, 0, 1}, 1e-3, a);
-  c.id1 = 7;
-  c.id2 = 8;
-  set.contacts.push_back(c);
-  set.grains.push_back(test::make_grain(7, {0.03, 0.0, 0.009 + a}, a, 1, 2));
-  set.grains.push_back(test::make_grain(8, {0.03, 0.0, 0.009 - a}, a, 1, 3));
+  push_grain(f, 0.03, 0.0, z + a, 0.0, 0.0, 0.0);
+  push_grain(f, 0.03, 0.0, z - a, 0.0, 0.0, 0.0);
+  push_grain(f, 0.03 + 2 * a, 0.0, z - a, 0.0, 0.0, 0.0);
+  for (auto &r : f.radius_m) r = a;
+  f.type = {2, 3, 1};
+  ContactFrame c;
+  c.timestep = f.timestep;
+  auto pair = [&](std::int64_t i, std::int64_t j, double dx, double dz) {
+    c.id1.push_back(i);
+    c.id2.push_back(j);
+    c.distance_m.push_back(std::hypot(dx, dz));
+    c.dx_m.push_back(dx);
+    c.dy_m.push_back(0.0);
+    c.dz_m.push_back(dz);
+    c.fnx_N.push_back(1e-3 * dx / std::hypot(dx, dz));
+    c.fny_N.push_back(0.0);
+    c.fnz_N.push_back(1e-3 * dz / std::hypot(dx, dz));
+    c.ftx_N.push_back(0.0);
+    c.fty_N.push_back(0.0);
+    c.ftz_N.push_back(0.0);
+    c.branch.push_back(ContactBranch::loading);
+    c.max_overlap_m.push_back(0.0);
+    c.pulloff_force_N.push_back(0.0);
+  };
+  pair(1, 2, 0.0, 2 * a); // glued on glued
+  pair(3, 2, 2 * a, 0.0); // mobile on glued
+  const auto set = make_contact_set(c, f);
+  EXPECT_EQ(set.wall_pairs_left_out, 1u);
+  ASSERT_EQ(set.contacts.size(), 1u);
+  EXPECT_EQ(set.contacts[0].id1, 3);
+  EXPECT_EQ(make_contact_set(c, f, 0).contacts.size(), 2u); // every pair kept
+
   auto o = cells(4, 3, 0.0);
-  auto field = coarse_grain_stress({f}, {set}, o);
-  EXPECT_EQ(field.wall_pairs_skipped, 1u);
-  EXPECT_EQ(field.contact_samples, 0u);
-  set.grains[1].type = 1; // a mobile grain against the wall counts
-  field = coarse_grain_stress({f}, {set}, o);
-  EXPECT_EQ(field.wall_pairs_skipped, 0u);
+  f.type = {1, 1, 1}; // the kinetic part needs grains of the type
+  const auto field = coarse_grain_stress({f}, {set}, o);
+  EXPECT_EQ(field.wall_pairs_left_out, 1u);
   EXPECT_EQ(field.contact_samples, o.branch_points);
 }
 

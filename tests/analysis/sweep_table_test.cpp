@@ -119,6 +119,30 @@ TEST_F(SweepFolder, ForceSummarySkipsTheLowestLayer)
   EXPECT_DOUBLE_EQ(row.layers[0].mean_force_N, 2.0);
   ASSERT_TRUE(row.layers[2].tail_alpha);
   EXPECT_DOUBLE_EQ(row.layers[2].tail_alpha->value, 2.0);
+  EXPECT_EQ(row.layers[2].directions[0].n_contacts, 0u); // no directions in these layers
+}
+
+TEST_F(SweepFolder, ReadsTheEigenDirections)
+{
+  write_ok_run();
+  write("forces.json", R"([{"status": "ok", "n_contacts": 10, "mean_force_N": 1.0,
+    "shaebani_mean_force_N": 1.0, "fraction_attractive": 0.0, "directions": {
+      "compressive": {"n_contacts": 4, "mean_force_N": 1.5, "relative_mean_force_N": 0.5,
+        "pdf": {"bins": [{"lo": 1.0, "hi": 1.2, "density": 2.5, "error": 0.1}]}},
+      "tensile": {"n_contacts": 3, "mean_force_N": 0.8, "relative_mean_force_N": -0.2},
+      "neutral": {"n_contacts": 2, "mean_force_N": 0.9, "relative_mean_force_N": -0.1}}}])");
+  const auto row = read_sweep_row(dir_);
+  ASSERT_EQ(row.layers.size(), 1u);
+  const auto &d = row.layers[0].directions;
+  EXPECT_EQ(d[0].n_contacts, 4u);
+  EXPECT_DOUBLE_EQ(d[0].relative_mean_force_N, 0.5);
+  ASSERT_EQ(d[0].pdf_f.size(), 1u);
+  EXPECT_DOUBLE_EQ(d[0].pdf_f[0], 1.1);
+  EXPECT_DOUBLE_EQ(d[0].pdf_density[0], 2.5);
+  EXPECT_EQ(d[1].n_contacts, 3u);
+  EXPECT_DOUBLE_EQ(d[1].relative_mean_force_N, -0.2);
+  EXPECT_DOUBLE_EQ(d[2].relative_mean_force_N, -0.1);
+  EXPECT_TRUE(d[1].pdf_f.empty());
 }
 
 TEST_F(SweepFolder, MissingOrMalformedFilesAreNamed)

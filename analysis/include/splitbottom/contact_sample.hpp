@@ -46,16 +46,22 @@ struct GrainSample {
 };
 
 struct ContactSet {
-  std::vector<std::string> sources; // the contact dumps (or snapshot frames) used
-  std::size_t frames = 0;           // snapshots pooled
+  std::vector<std::string> sources;    // the contact dumps (or snapshot frames) used
+  std::size_t frames = 0;              // snapshots pooled
+  std::size_t wall_pairs_left_out = 0; // touching pairs of two wall grains, not in `contacts`
   std::vector<ContactSample> contacts;
   std::vector<GrainSample> grains;
 };
 
-// The touching contacts (branch != none) of `contacts` and every grain of `particles`. Throws
-// std::runtime_error naming both sources when the timesteps differ, and naming the contact row
-// when a grain of a contact is not in the particle frame or a contact has zero length.
-ContactSet make_contact_set(const ContactFrame &contacts, const ParticleFrame &particles);
+// The touching contacts (branch != none) of `contacts` and every grain of `particles`. A pair
+// of two grains that are not of `mobile_type` (two glued wall grains, moved as prescribed) is
+// left out and counted: its force acts on nothing that moves, and at the split, where the static
+// and the rotating bottom grind past each other, it is large (mobile_type 0 keeps every pair).
+// Throws std::runtime_error naming both sources when the timesteps differ, and naming the
+// contact row when a grain of a contact is not in the particle frame or a contact has zero
+// length.
+ContactSet make_contact_set(const ContactFrame &contacts, const ParticleFrame &particles,
+                            std::int64_t mobile_type = 1);
 
 // Pools `more` into `into` (frames add up).
 void append(ContactSet &into, const ContactSet &more);

@@ -13,7 +13,8 @@
 // (mass-weighted v_r and v_z, and omega r for v_phi, so a rigid rotation has no fluctuation),
 // interpolated bilinearly between the cell centres. Each sample is projected on e_r, e_phi, e_z
 // at its own azimuth. Integrated over a region, sigma^c gives sum f (x) l / V of contact_stress.
-// Only grain-grain contacts are in the dumps: the smooth walls' forces are not counted.
+// Only grain-grain contacts are in the dumps: the smooth walls' forces are not counted, nor those
+// between two glued grains (make_contact_set leaves them out).
 
 #include "splitbottom/coarse_graining.hpp"
 #include "splitbottom/contact_sample.hpp"
@@ -33,17 +34,13 @@ const char *to_string(StressComponent c);
 struct StressFieldOptions {
   CoarseGrainOptions grid; // cells, kernel; `type` selects the grains of the kinetic part
   std::size_t branch_points = 4;
-  // Leave out contacts between two grains not of grid.type (two glued wall grains: their forces
-  // act on nothing that moves; at the split the static and the rotating layer grind past each
-  // other and make large forces there).
-  bool skip_wall_pairs = true;
 };
 
 struct StressField {
   StressFieldOptions options;
   std::size_t snapshots = 0;
   std::size_t grain_samples = 0, contact_samples = 0; // summed over the snapshots
-  std::size_t wall_pairs_skipped = 0;                 // contacts, summed over the snapshots
+  std::size_t wall_pairs_left_out = 0; // by make_contact_set, summed over the snapshots
   // n_r x n_z values, r fastest (index ir + n_r * iz), as in CoarseGrainedField.
   std::vector<double> density_kg_per_m3;
   std::vector<double> v_r_m_per_s, omega_rad_per_s, v_z_m_per_s; // the mean velocity field V

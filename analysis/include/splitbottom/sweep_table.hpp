@@ -9,6 +9,7 @@
 //   forces.json `sbtool forces --json` (optional: force statistics per layer inside the band)
 // A fit that failed leaves its entries empty and its status in the row; it never yields a number.
 
+#include <array>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -36,6 +37,14 @@ struct ForceLayer {
   std::optional<Measured> tail_alpha, tail_f0; // with log_A below: the fitted tail
   double tail_log_A = 0.0;
   std::vector<double> pdf_f, pdf_density, pdf_error; // bin centres of f/<f>, P(f/<f>), errors
+  // Per eigen-direction of the strain rate (compressive, tensile, neutral), when the layer has
+  // them: contacts, <f_dir> - <f>, and the PDF of f/<f> (bin centres, densities).
+  struct Direction {
+    std::size_t n_contacts = 0;
+    double relative_mean_force_N = 0.0;
+    std::vector<double> pdf_f, pdf_density;
+  };
+  std::array<Direction, 3> directions{};
 };
 
 struct SweepRow {
