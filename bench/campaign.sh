@@ -3,11 +3,13 @@
 #
 #   bench/campaign.sh [--scene half] [--kc "0 5 10 25 33 50 75 100 200"] [--np 2]
 #                     [--runs DIR] [--results DIR] [--zmin 0.1] [--zmax 0.9] [--var NAME=VALUE ...]
+#                     [--reanalyse]
 #
 # Resumable: a run whose folder DIR/<scene>/kc<kc>/ is complete is not run again (inputs/run-scene
 # moves a run there only when it ended well, and continues an interrupted run from its last
-# restart file); a run's analysis is redone only when the run is newer than it. A failed run is
-# reported and the sweep goes on with the next kc. All kc share one packing.
+# restart file); a run's analysis is redone only when the run is newer than it, or for every run
+# with --reanalyse (after a change to the analysis). A failed run is reported and the sweep goes
+# on with the next kc. All kc share one packing.
 #
 # Per run, into RESULTS/kc<kc>/ (small files, meant to be committed): what bench/analyse-run.sh
 # writes (the run's scene.env, the fields, the fits, the Bond numbers, force statistics, a plot)
@@ -26,6 +28,7 @@ zmin=0.1
 zmax=0.9
 skip_angle=0.1
 vars=()
+reanalyse=
 die() { echo "campaign: $*" >&2; exit 2; }
 args=("$@")
 while [[ $# -gt 0 ]]; do
@@ -38,7 +41,8 @@ while [[ $# -gt 0 ]]; do
     --zmin) zmin=${2:?}; shift 2 ;;
     --zmax) zmax=${2:?}; shift 2 ;;
     --var) vars+=(--var "${2:?}"); shift 2 ;;
-    -h|--help) sed -n '2,18p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    --reanalyse) reanalyse=1; shift ;;
+    -h|--help) sed -n '2,20p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) die "unknown argument '$1' (see --help)" ;;
   esac
 done
@@ -70,7 +74,7 @@ for kc in $kcs; do
   fi
 
   dest=$results/kc$kc
-  if [[ -f $dest/fit.json && $dest/fit.json -nt $run/scene.env ]]; then
+  if [[ -z $reanalyse && -f $dest/fit.json && $dest/fit.json -nt $run/scene.env ]]; then
     echo "campaign: kc = $kc: analysis up to date" >&2
     continue
   fi
