@@ -1,6 +1,7 @@
 #include "commands.hpp"
 #include "gnuplot.hpp"
 
+#include "splitbottom/profile_io.hpp"
 #include "splitbottom/sweep_table.hpp"
 
 #include <fmt/format.h>
@@ -16,6 +17,43 @@ namespace {
 
 // Writes the four panels of a sweep: (Rs - Rc)/d and W/d at the top against Bo (the paper's
 // Fig. 5), Rc(z)/d and W(z)/d for every kc (its Fig. 6). Returns the gnuplot commands.
+// The paper's top-surface profiles: omega(r) of each run's highest fitted row against r/<d>
+// (from the folder's profile.csv, when it is there) with its erf fit.
+std::string top_profile_panel(const std::vector<splitbottom::SweepRow> &rows, const fs::path &dir)
+{
+  const fs::path points = dir / "top_profile.dat";
+  std::string plot, titles;
+  std::size_t k = 0;
+  {
+    auto out = open_file(points);
+    for (const auto &r : rows) {
+      if (!r.A1 || !r.A2 || !r.Rc_top_m || !r.W_top_m || !(r.mean_diameter_m > 0.0)) continue;
+      const double d = r.mean_diameter_m, z = r.top_z_over_H * r.H_m;
+      const fs::path csv = fs::path(r.source) / "profile.csv";
+      if (fs::exists(csv)) {
+        const auto profile = splitbottom::read_profile_csv(csv);
+        double best = 1e300;
+        for (const auto &p : profile) best = std::min(best, std::abs(p.z_m - z));
+        for (const auto &p : profile)
+          if (std::abs(p.z_m - z) <= best + 1e-12)
+            out << fmt::format("{} {} {}\n", p.r_m / d, p.omega, p.sigma);
+      }
+      out << "\n\n";
+      const std::string label = r.bond_number ? fmt::format("Bo={:.2f}", r.bond_number->value)
+                                              : fmt::format("kc={:g}", r.kc_N_per_m);
+      plot += fmt::format("{}{} index {} using 1:2:3 with yerrorbars pt 7 ps 0.4 lc {} title '{}', "
+                          "{} + {} * erf((x * {} - {}) / {}) with lines lc {} notitle",
+                          k ? ", " : "", gp_quote(points.string()), k, k + 1, label, r.A1->value,
+                          r.A2->value, d, r.Rc_top_m->value, r.W_top_m->value, k + 1);
+      ++k;
+    }
+  }
+  if (k == 0) return {};
+  return "set xlabel 'r/<d>'\nset ylabel '{/Symbol w} at the top (highest fitted row)'\n"
+         "set key bottom right font ',8'\nset yrange [-0.1:1.1]\nplot " +
+         plot + "\nset yrange [*:*]\n";
+}
+
 std::string write_sweep_plot(const std::vector<splitbottom::SweepRow> &rows, const fs::path &dir)
 {
   const fs::path top = dir / "top.dat";
@@ -50,7 +88,7 @@ std::string write_sweep_plot(const std::vector<splitbottom::SweepRow> &rows, con
   if (blocks == 0)
     throw std::runtime_error("no run has both a fitted row and a mean grain size: nothing to plot");
   std::string s = fmt::format("titles = {}\n", gp_quote(titles));
-  s += "set multiplot layout 2,2\nset key top left\nset xlabel 'Bo'\n";
+  s += "set multiplot layout 2,3\nset key top left\nset xlabel 'Bo'\n";
   s += "set offsets graph 0.05, graph 0.05, graph 0.05, graph 0.05\n"; // Bo = 0 off the axis
   s += "set ylabel '(R_s - R_c)/<d> at the top'\n";
   s += fmt::format("plot {} using 1:3:2:4 with xyerrorbars pt 7 notitle\n", gp_quote(top.string()));
@@ -65,6 +103,7 @@ std::string write_sweep_plot(const std::vector<splitbottom::SweepRow> &rows, con
   s += fmt::format("plot for [i=0:{}] {} index i using 1:4:5 with yerrorbars pt 7 ps 0.6 title "
                    "word(titles, i+1)\n",
                    blocks - 1, gp_quote(heights.string()));
+  s += top_profile_panel(rows, dir);
   s += "unset multiplot\n";
   return s;
 }
