@@ -66,6 +66,7 @@ add_executable(sbtool
   tool/main.cpp
   tool/bond_command.cpp
   tool/coarse_command.cpp
+  tool/contacts_command.cpp
   tool/convert_command.cpp
   tool/fields_command.cpp
   tool/fit_command.cpp

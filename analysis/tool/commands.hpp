@@ -146,6 +146,19 @@ struct CoarseArgs {
 CLI::App *add_coarse_command(CLI::App &app, CoarseArgs &args);
 int run_coarse(const CoarseArgs &args);
 
+struct ContactsArgs {
+  SnapshotArgs snapshots;
+  std::string what = "chains";
+  double z_min_m = 0.0, z_max_m = 0.0; // chains: the slab
+  double threshold_N = 0.002;          // chains: repulsive forces above this in red
+  std::string fit_json;                // overlap: the band
+  double slab_m = 0.002;               // overlap: height of each slab
+  std::string out;
+  std::string gnuplot = "gnuplot";
+};
+CLI::App *add_contacts_command(CLI::App &app, ContactsArgs &args);
+int run_contacts(const ContactsArgs &args);
+
 struct StressArgs {
   std::string run;
   CellGridArgs grid;

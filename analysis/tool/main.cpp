@@ -28,6 +28,7 @@ int main(int argc, char **argv)
   sbtool::TableArgs table_args;
   sbtool::CoarseArgs coarse_args;
   sbtool::StressArgs stress_args;
+  sbtool::ContactsArgs contacts_args;
   auto *convert = sbtool::add_convert_command(app, convert_args);
   auto *fields = sbtool::add_fields_command(app, fields_args);
   auto *fit = sbtool::add_fit_command(app, fit_args);
@@ -38,6 +39,7 @@ int main(int argc, char **argv)
   auto *table = sbtool::add_table_command(app, table_args);
   auto *coarse = sbtool::add_coarse_command(app, coarse_args);
   auto *stress = sbtool::add_stress_command(app, stress_args);
+  auto *contacts = sbtool::add_contacts_command(app, contacts_args);
 
   try {
     app.parse(argc, argv);
@@ -58,6 +60,7 @@ int main(int argc, char **argv)
     if (*table) return sbtool::run_table(table_args);
     if (*coarse) return sbtool::run_coarse(coarse_args);
     if (*stress) return sbtool::run_stress(stress_args);
+    if (*contacts) return sbtool::run_contacts(contacts_args);
   } catch (const std::exception &e) {
     fmt::print(stderr, "sbtool: error: {}\n", e.what());
     return sbtool::exit_usage;

@@ -161,6 +161,31 @@ TEST_F(SbtoolCli, ForcesPerLayerAndExitCodes)
   EXPECT_CONTAINS(r.output, "the unger fit failed (no_band): flat");
 }
 
+// The block's 300 contacts in a slab that holds them all; an empty slab exits 1; the overlap
+// figure without a band, or a slab upside down, is bad usage.
+TEST_F(SbtoolCli, ContactsPlotsChainsAndOverlaps)
+{
+  write_block_run(dir_ / "kc50", 0.05);
+  write_fit_json(dir_ / "fit.json");
+  const std::string base = "contacts --run '" + (dir_ / "kc50").string() + "'";
+  auto r = run(base + " --what chains --z-min 0 --z-max 0.02 --out '" + path("c.png") + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_CONTAINS(r.output, "300 contacts");
+  EXPECT_GT(fs::file_size(path("c.png")), 1000u);
+  r = run(base + " --what chains --z-min 0.5 --z-max 0.6 --out '" + path("e.png") + "'");
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_CONTAINS(r.output, "no contact in the slabs");
+  r = run(base + " --what chains --z-min 0.02 --z-max 0.01 --out '" + path("e.png") + "'");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  r = run(base + " --what overlap --out '" + path("o.png") + "'");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_CONTAINS(r.output, "needs the band");
+  // the block (r = 0.05-0.06 m, z up to 9 mm) is outside the band; slabs at H/5 = 7.3 mm
+  r = run(base + " --what overlap --fit '" + path("fit.json") + "' --out '" + path("o.png") + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(fs::exists(path("o.png")));
+}
+
 // The block twice (two snapshots): plain bins give back the virial sum f . l = n_pairs f s as
 // the pressure integrated over the cell, and the JSON's layers carry it.
 TEST_F(SbtoolCli, StressIntegratesToTheVirial)
