@@ -73,6 +73,7 @@ add_executable(sbtool
   tool/forces_command.cpp
   tool/gnuplot.cpp
   tool/plot_command.cpp
+  tool/snapshot_command.cpp
   tool/stress_command.cpp
   tool/synth_command.cpp
   tool/table_command.cpp

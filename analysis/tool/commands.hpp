@@ -159,6 +159,15 @@ struct ContactsArgs {
 CLI::App *add_contacts_command(CLI::App &app, ContactsArgs &args);
 int run_contacts(const ContactsArgs &args);
 
+struct SnapshotPlotArgs {
+  std::string run;
+  std::optional<std::int64_t> step; // default: the last
+  std::string out;
+  std::string gnuplot = "gnuplot";
+};
+CLI::App *add_snapshot_command(CLI::App &app, SnapshotPlotArgs &args);
+int run_snapshot(const SnapshotPlotArgs &args);
+
 struct StressArgs {
   std::string run;
   CellGridArgs grid;

@@ -29,6 +29,7 @@ int main(int argc, char **argv)
   sbtool::CoarseArgs coarse_args;
   sbtool::StressArgs stress_args;
   sbtool::ContactsArgs contacts_args;
+  sbtool::SnapshotPlotArgs snapshot_args;
   auto *convert = sbtool::add_convert_command(app, convert_args);
   auto *fields = sbtool::add_fields_command(app, fields_args);
   auto *fit = sbtool::add_fit_command(app, fit_args);
@@ -40,6 +41,7 @@ int main(int argc, char **argv)
   auto *coarse = sbtool::add_coarse_command(app, coarse_args);
   auto *stress = sbtool::add_stress_command(app, stress_args);
   auto *contacts = sbtool::add_contacts_command(app, contacts_args);
+  auto *snapshot = sbtool::add_snapshot_command(app, snapshot_args);
 
   try {
     app.parse(argc, argv);
@@ -61,6 +63,7 @@ int main(int argc, char **argv)
     if (*coarse) return sbtool::run_coarse(coarse_args);
     if (*stress) return sbtool::run_stress(stress_args);
     if (*contacts) return sbtool::run_contacts(contacts_args);
+    if (*snapshot) return sbtool::run_snapshot(snapshot_args);
   } catch (const std::exception &e) {
     fmt::print(stderr, "sbtool: error: {}\n", e.what());
     return sbtool::exit_usage;

@@ -186,6 +186,22 @@ TEST_F(SbtoolCli, ContactsPlotsChainsAndOverlaps)
   EXPECT_TRUE(fs::exists(path("o.png")));
 }
 
+// The block's 125 grains from above and from the front; a step that is not there is bad usage.
+TEST_F(SbtoolCli, SnapshotPlotsTopAndFront)
+{
+  write_block_run(dir_ / "kc50", 0.05);
+  const std::string base = "snapshot --run '" + (dir_ / "kc50").string() + "'";
+  auto r = run(base + " --out '" + path("s.png") + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  // top layer: z > z_top - 4a holds three planes (spacing 2a - delta, so 2 spacings < 4a); front
+  // slab: |y| < 2a holds the rows y = 0 and y = 2a - delta
+  EXPECT_CONTAINS(r.output, "step 1000: 75 grains in the top layer, 50 in the front slab");
+  EXPECT_GT(fs::file_size(path("s.png")), 1000u);
+  r = run(base + " --step 7 --out '" + path("t.png") + "'");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_FALSE(fs::exists(path("t.png")));
+}
+
 // The block twice (two snapshots): plain bins give back the virial sum f . l = n_pairs f s as
 // the pressure integrated over the cell, and the JSON's layers carry it.
 TEST_F(SbtoolCli, StressIntegratesToTheVirial)
