@@ -1,4 +1,5 @@
 #include "commands.hpp"
+#include "progress.hpp"
 #include "snapshot_args.hpp"
 
 #include "splitbottom/bond_number.hpp"
@@ -82,10 +83,12 @@ LoadedRun load_run(const SnapshotArgs &args)
                                            "turned {} rad)",
                                            args.run, args.skip_angle_rad, run.info.angle_rad));
   }
-  for (const auto s : steps) {
+  Progress progress("reading snapshots", steps.size());
+  for (std::size_t k = 0; k < steps.size(); ++k) {
     run.snapshots.push_back(
-        splitbottom::make_contact_set(snapshots.contacts(s), snapshots.particles(s)));
+        splitbottom::make_contact_set(snapshots.contacts(steps[k]), snapshots.particles(steps[k])));
     splitbottom::append(run.set, run.snapshots.back());
+    progress.done(k, fmt::format("step {}", steps[k]));
   }
   run.steps = steps.size() == 1
                   ? fmt::format("step {}", steps[0])

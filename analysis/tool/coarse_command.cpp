@@ -1,5 +1,6 @@
 #include "cell_grid.hpp"
 #include "commands.hpp"
+#include "progress.hpp"
 
 #include "splitbottom/coarse_graining.hpp"
 #include "splitbottom/profile_io.hpp"
@@ -98,8 +99,12 @@ int run_coarse(const CoarseArgs &args)
   const auto info = splitbottom::read_run_info(args.run);
   const splitbottom::RunSnapshots snapshots(args.run);
   std::vector<splitbottom::ParticleFrame> frames;
-  for (const auto s : steps_after(info, snapshots.particle_steps(), args.skip_angle_rad, args.run))
-    frames.push_back(snapshots.particles(s));
+  const auto steps = steps_after(info, snapshots.particle_steps(), args.skip_angle_rad, args.run);
+  Progress progress("coarse: reading snapshots", steps.size());
+  for (std::size_t k = 0; k < steps.size(); ++k) {
+    frames.push_back(snapshots.particles(steps[k]));
+    progress.done(k, fmt::format("step {}", steps[k]));
+  }
   const auto o = cell_grid(info, frames, args.grid);
   const double bin = (o.r_max_m - o.r_min_m) / static_cast<double>(o.n_r);
 

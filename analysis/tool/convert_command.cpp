@@ -1,4 +1,5 @@
 #include "commands.hpp"
+#include "progress.hpp"
 
 #include "splitbottom/dump_io.hpp"
 #include "splitbottom/run_info.hpp"
@@ -102,7 +103,7 @@ int run_convert(const ConvertArgs &args)
   options.deflate_level = args.deflate_level;
   splitbottom::SnapshotWriter writer(args.out, run, options);
   std::size_t max_atoms = 0, max_pairs = 0, min_pairs = SIZE_MAX;
-  auto last_report = start;
+  Progress progress("convert", jobs.size(), !args.quiet);
   for (std::size_t k = 0; k < jobs.size(); ++k) {
     const auto &job = jobs[k];
     text_bytes += fs::file_size(job.path);
@@ -125,12 +126,7 @@ int run_convert(const ConvertArgs &args)
         writer.write(particles);
       }
     }
-    const auto now = Clock::now();
-    if (!args.quiet && now - last_report >= std::chrono::seconds(1) && k + 1 < jobs.size()) {
-      fmt::print(stderr, "sbtool convert: {}/{} files (step {}), {:.1f} s\n", k + 1, jobs.size(),
-                 job.step, std::chrono::duration<double>(now - start).count());
-      last_report = now;
-    }
+    progress.done(k, fmt::format("step {}", job.step));
   }
   const std::size_t n_particles = writer.particle_frames(), n_contacts = writer.contact_frames();
   writer.commit();

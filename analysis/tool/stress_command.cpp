@@ -1,6 +1,7 @@
 #include "cell_grid.hpp"
 #include "commands.hpp"
 #include "gnuplot.hpp"
+#include "progress.hpp"
 
 #include "splitbottom/contact_sample.hpp"
 #include "splitbottom/run_info.hpp"
@@ -147,9 +148,11 @@ int run_stress(const StressArgs &args)
   const auto steps = steps_after(info, both, args.skip_angle_rad, args.run);
   std::vector<splitbottom::ParticleFrame> frames;
   std::vector<splitbottom::ContactSet> contacts;
-  for (const auto s : steps) {
-    frames.push_back(snapshots.particles(s));
-    contacts.push_back(splitbottom::make_contact_set(snapshots.contacts(s), frames.back()));
+  Progress progress("stress: reading snapshots", steps.size());
+  for (std::size_t k = 0; k < steps.size(); ++k) {
+    frames.push_back(snapshots.particles(steps[k]));
+    contacts.push_back(splitbottom::make_contact_set(snapshots.contacts(steps[k]), frames.back()));
+    progress.done(k, fmt::format("step {}", steps[k]));
   }
   splitbottom::StressFieldOptions options;
   options.grid = cell_grid(info, frames, args.grid);
