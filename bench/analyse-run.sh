@@ -33,6 +33,7 @@ done
 
 mkdir -p "$(dirname "$dest")"
 tmp=$(mktemp -d "$(dirname "$dest")/.$(basename "$dest")-XXXXXX")
+tmp=$(cd "$tmp" && pwd) # absolute: the tools print absolute paths, which are rewritten below
 trap 'rm -rf "$tmp"' EXIT
 # the packing's path names this machine's folders: keep its name only
 sed 's|^packing=.*/|packing=|' "$run/scene.env" >"$tmp/scene.env"

@@ -242,11 +242,19 @@ std::string write_force_plot(const std::vector<splitbottom::SweepRow> &rows, con
   std::string s = fmt::format("titles = {}\n", gp_quote(titles));
   s += "set multiplot layout 3,3\nset key top left font ',8'\nset format y '%g'\n";
   s += "set logscale y\nset xlabel 'k_c [N/m]'\nset ylabel 'Bond number'\n";
-  s +=
-      fmt::format("plot {0} using 1:($2 > 0 ? $2 : 1/0) with linespoints pt 7 title 'Bo (global)', "
-                  "{0} using 1:($4 > 0 ? $4 : 1/0) with linespoints pt 9 title '<Bo^s_l>', "
-                  "{0} using 1:($5 > 0 ? $5 : 1/0) with linespoints pt 5 title '<Bo^a_l>'\n",
-                  gp_quote(bond.string()));
+  // a log axis needs a positive value (a sweep of kc = 0 alone has none)
+  const bool any_bond = std::any_of(rows.begin(), rows.end(), [](const auto &r) {
+    return r.bond_number && r.bond_number->value > 0.0;
+  });
+  s += any_bond
+           ? fmt::format("plot {0} using 1:($2 > 0 ? $2 : 1/0) with linespoints pt 7 title 'Bo "
+                         "(global)', {0} using 1:($4 > 0 ? $4 : 1/0) with linespoints pt 9 title "
+                         "'<Bo^s_l>', {0} using 1:($5 > 0 ? $5 : 1/0) with linespoints pt 5 title "
+                         "'<Bo^a_l>'\n",
+                         gp_quote(bond.string()))
+           : "set label 1 'no positive Bond number (kc = 0 only)' at graph 0.5, 0.5 center\n"
+             "unset logscale y\nset yrange [0:1]\nplot -1 notitle\nunset label 1\n"
+             "set yrange [*:*]\n";
   s += "unset logscale y\nset xlabel 'p [Pa]'\nset ylabel '<f> [N]'\n";
   s += each("1:2", "with points pt 7 ps 0.7") +
        fmt::format(", {} using 1:3 with lines lc black dt 2 title 'Shaebani'\n",
