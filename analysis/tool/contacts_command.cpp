@@ -141,13 +141,9 @@ CLI::App *add_contacts_command(CLI::App &app, ContactsArgs &args)
 
 int run_contacts(const ContactsArgs &args)
 {
-  GnuplotJob job;
-  job.gnuplot = args.gnuplot;
-  job.out = args.out;
-  job.width_px = 1400;
-  job.height_px = 640;
-  job.provenance = "sbtool contacts --run " + args.snapshots.run + " --what " + args.what;
-  check_gnuplot(job);
+  const auto job =
+      checked_job(args.gnuplot, args.out, 1400, 640,
+                  "sbtool contacts --run " + args.snapshots.run + " --what " + args.what);
   const bool chains = args.what == "chains";
   if (chains && !(args.z_max_m > args.z_min_m))
     throw std::runtime_error(fmt::format("--what chains needs a slab --z-min < --z-max (got {} "

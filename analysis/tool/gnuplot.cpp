@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <utility>
 
 namespace fs = std::filesystem;
 
@@ -119,6 +120,19 @@ void run_gnuplot(const GnuplotJob &job, WorkDir &dir, const std::string &body)
     throw std::runtime_error(
         fmt::format("gnuplot failed (status {}) on {}", status, script.string()));
   }
+}
+
+GnuplotJob checked_job(const std::string &gnuplot, const std::string &out, int width_px,
+                       int height_px, std::string provenance)
+{
+  GnuplotJob job;
+  job.gnuplot = gnuplot;
+  job.out = out;
+  job.width_px = width_px;
+  job.height_px = height_px;
+  job.provenance = std::move(provenance);
+  if (!out.empty()) check_gnuplot(job);
+  return job;
 }
 
 } // namespace sbtool

@@ -40,6 +40,9 @@ struct GnuplotJob {
 
 // Checks that gnuplot exists and the output format is known, before any data is written.
 void check_gnuplot(const GnuplotJob &job);
+// A job for `out`, checked as above unless `out` is empty (no plot asked for).
+GnuplotJob checked_job(const std::string &gnuplot, const std::string &out, int width_px,
+                       int height_px, std::string provenance);
 // Writes <dir>/plot.gp with the terminal, the output and `body`, and runs it.
 void run_gnuplot(const GnuplotJob &job, WorkDir &dir, const std::string &body);
 

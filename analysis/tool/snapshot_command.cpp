@@ -30,13 +30,8 @@ CLI::App *add_snapshot_command(CLI::App &app, SnapshotPlotArgs &args)
 
 int run_snapshot(const SnapshotPlotArgs &args)
 {
-  GnuplotJob job;
-  job.gnuplot = args.gnuplot;
-  job.out = args.out;
-  job.width_px = 1400;
-  job.height_px = 700;
-  job.provenance = "sbtool snapshot --run " + args.run;
-  check_gnuplot(job);
+  const auto job =
+      checked_job(args.gnuplot, args.out, 1400, 700, "sbtool snapshot --run " + args.run);
   const auto info = splitbottom::read_run_info(args.run);
   const splitbottom::RunSnapshots snapshots(args.run);
   const auto steps = snapshots.particle_steps();

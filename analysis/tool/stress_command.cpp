@@ -131,13 +131,8 @@ CLI::App *add_stress_command(CLI::App &app, StressArgs &args)
 
 int run_stress(const StressArgs &args)
 {
-  GnuplotJob job;
-  job.gnuplot = args.gnuplot;
-  job.out = args.plot_out;
-  job.width_px = 1400;
-  job.height_px = 560;
-  job.provenance = "sbtool stress --run " + args.run;
-  if (!args.plot_out.empty()) check_gnuplot(job);
+  const auto job =
+      checked_job(args.gnuplot, args.plot_out, 1400, 560, "sbtool stress --run " + args.run);
 
   const auto info = splitbottom::read_run_info(args.run);
   const splitbottom::RunSnapshots snapshots(args.run);

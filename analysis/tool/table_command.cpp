@@ -302,18 +302,9 @@ CLI::App *add_table_command(CLI::App &app, TableArgs &args)
 int run_table(const TableArgs &args)
 {
   // gnuplot and the formats are checked before anything is read or written
-  auto plot_job = [&](const std::string &out, int width, int height, const std::string &what) {
-    GnuplotJob job;
-    job.gnuplot = args.gnuplot;
-    job.out = out;
-    job.width_px = width;
-    job.height_px = height;
-    job.provenance = what;
-    if (!out.empty()) check_gnuplot(job);
-    return job;
-  };
-  const auto sweep_job = plot_job(args.plot_out, 1200, 900, "sbtool table --plot");
-  const auto force_job = plot_job(args.force_plot_out, 1500, 1300, "sbtool table --force-plot");
+  const auto sweep_job = checked_job(args.gnuplot, args.plot_out, 1500, 900, "sbtool table --plot");
+  const auto force_job =
+      checked_job(args.gnuplot, args.force_plot_out, 1500, 1300, "sbtool table --force-plot");
 
   std::vector<splitbottom::SweepRow> rows;
   for (const auto &f : args.folders) rows.push_back(splitbottom::read_sweep_row(f));
