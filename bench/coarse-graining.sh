@@ -2,7 +2,7 @@
 # Throughput of the coarse-graining (grain samples per second) and the time of all fits, on one
 # finished run, measured side by side.
 #
-#   bench/coarse-graining.sh [RUN] [--rounds 3]
+#   bench/coarse-graining.sh [RUN] [--rounds 3] [--report FILE]
 #
 # RUN: a run folder of inputs/run-scene (default: the campaign's half scene, kc = 0). For each
 # Gaussian width (0 = plain bins, 0.5, 1, 2 mean radii), with the kernel evaluated per grain
@@ -10,15 +10,16 @@
 # own throughput (one core); so does `sbtool stress` (grains and contact branch points, four per
 # contact, at w = a). Rounds interleave the variants and the median counts. Then `sbtool fit` (erf
 # per height, Unger, Ries) on the profile of `sbtool fields`. Writes
-# bench/results/coarse-graining.txt.
+# FILE (default bench/results/coarse-graining.txt).
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 root=$(cd "$here/.." && pwd)
 sbtool=${SBTOOL:-${SPLITBOTTOM_BUILD_DIR:-$root/build}/analysis/sbtool}
-run=$root/out/campaign/half/kc0 rounds=3
+run=$root/out/campaign/half/kc0 rounds=3 report=$root/bench/results/coarse-graining.txt
 while [[ $# -gt 0 ]]; do
   case $1 in
     --rounds) rounds=$2; shift 2 ;;
+    --report) report=$2; shift 2 ;;
     -*) echo "coarse-graining: unknown argument '$1'" >&2; exit 2 ;;
     *) run=$1; shift ;;
   esac
@@ -52,7 +53,6 @@ for round in $(seq 1 "$rounds"); do
   fit_times+=("$(awk -v a="$t0" -v b="$t1" 'BEGIN { printf "%.3f", b - a }')")
 done
 base=$(echo "${rate[0:0]}" | median)
-report=$root/bench/results/coarse-graining.txt
 {
   echo "# bench/coarse-graining.sh ${run#"$root"/} --rounds $rounds (one core; $(cut -d, -f1-2 "$work/coarse.txt") per variant; $(grep -c . "$work/profile.csv") profile cells)"
   printf '%-40s %16s %12s\n' "kernel" "samples/s" "vs bins"
