@@ -14,7 +14,8 @@
 //     per sample is 4 F additions, whatever the width; the convolution costs about (fine cells) x
 //     (taps) per field and snapshot. An FFT would not pay here: the output cells are several fine
 //     cells wide, and a banded matrix product onto them needs fewer operations than a transform of
-//     the fine grid.
+//     the fine grid (paper scene, w = a, h = w/4: 376 x 176 fine cells onto 87 x 37 cells, about
+//     0.5 M multiply-adds per field against about 5 M flops for a 2D transform there and back).
 
 #include "splitbottom/coarse_graining.hpp"
 
