@@ -119,8 +119,6 @@ AxisymmetricKernel::~AxisymmetricKernel() = default;
 AxisymmetricKernel::AxisymmetricKernel(const CoarseGrainOptions &options, std::size_t n_fields)
     : o_(options), n_fields_(n_fields)
 {
-  hr_ = (o_.r_max_m - o_.r_min_m) / static_cast<double>(o_.n_r);
-  hz_ = (o_.z_max_m - o_.z_min_m) / static_cast<double>(o_.n_z);
   out_.assign(o_.n_r * o_.n_z * n_fields_, 0.0);
   if (!(o_.width_m > 0.0)) {
     mode_ = Mode::binned;
@@ -170,7 +168,7 @@ bool AxisymmetricKernel::add(double r_m, double z_m, const double *q)
 
 bool AxisymmetricKernel::add_binned(double r, double z, const double *q)
 {
-  const double kr = (r - o_.r_min_m) / hr_, kz = (z - o_.z_min_m) / hz_;
+  const double kr = (r - o_.r_min_m) / o_.cell_r_m(), kz = (z - o_.z_min_m) / o_.cell_z_m();
   if (!(kr >= 0.0) || !(kz >= 0.0) || kr >= static_cast<double>(o_.n_r) ||
       kz >= static_cast<double>(o_.n_z))
     return false;
@@ -264,9 +262,10 @@ std::vector<std::vector<double>> AxisymmetricKernel::take()
   }
   std::vector<std::vector<double>> fields(F, std::vector<double>(nr * nz, 0.0));
   for (std::size_t ir = 0; ir < nr; ++ir) {
-    const double r1 = o_.r_min_m + static_cast<double>(ir) * hr_, r2 = r1 + hr_;
+    const double hr = o_.cell_r_m();
+    const double r1 = o_.r_min_m + static_cast<double>(ir) * hr, r2 = r1 + hr;
     // the torus through the cell centre (kernel), or the bin's volume (plain bins)
-    const double scale = mode_ == Mode::binned ? 1.0 / (kPi * (r2 * r2 - r1 * r1) * hz_)
+    const double scale = mode_ == Mode::binned ? 1.0 / (kPi * (r2 * r2 - r1 * r1) * o_.cell_z_m())
                                                : 1.0 / (2.0 * kPi * 0.5 * (r1 + r2));
     for (std::size_t iz = 0; iz < nz; ++iz) {
       const std::size_t c = ir + nr * iz;

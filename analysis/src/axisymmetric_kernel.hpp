@@ -64,7 +64,6 @@ class AxisymmetricKernel {
   std::vector<std::size_t> r_first_, r_taps_, z_first_, z_taps_;
   std::vector<double> r_weights_, z_weights_; // row k at k * stride
   std::size_t r_stride_ = 0, z_stride_ = 0;
-  double hr_ = 0, hz_ = 0; // output cell sizes
 };
 
 } // namespace splitbottom::detail

@@ -54,18 +54,6 @@ Sums sums(const ParticleFrame &f, const CoarseGrainOptions &o, detail::Axisymmet
 
 } // namespace
 
-double CoarseGrainedField::r_m(std::size_t ir) const
-{
-  const double h = (options.r_max_m - options.r_min_m) / static_cast<double>(options.n_r);
-  return options.r_min_m + (static_cast<double>(ir) + 0.5) * h;
-}
-
-double CoarseGrainedField::z_m(std::size_t iz) const
-{
-  const double h = (options.z_max_m - options.z_min_m) / static_cast<double>(options.n_z);
-  return options.z_min_m + (static_cast<double>(iz) + 0.5) * h;
-}
-
 CoarseGrainedField coarse_grain(const std::vector<ParticleFrame> &snapshots,
                                 const CoarseGrainOptions &options)
 {

@@ -42,16 +42,15 @@ void cylindrical(const Vec &a, const Vec &b, const Basis &e, double scale, doubl
 class CellInterpolator {
  public:
   CellInterpolator(const CoarseGrainOptions &o, const std::vector<double> &mass)
-      : o_(o), mass_(mass), hr_((o.r_max_m - o.r_min_m) / static_cast<double>(o.n_r)),
-        hz_((o.z_max_m - o.z_min_m) / static_cast<double>(o.n_z))
+      : o_(o), mass_(mass)
   {
   }
   double operator()(const std::vector<double> &field, double r, double z) const
   {
     std::size_t i0, j0;
     double tr, tz;
-    locate((r - o_.r_min_m) / hr_ - 0.5, o_.n_r, i0, tr);
-    locate((z - o_.z_min_m) / hz_ - 0.5, o_.n_z, j0, tz);
+    locate((r - o_.r_min_m) / o_.cell_r_m() - 0.5, o_.n_r, i0, tr);
+    locate((z - o_.z_min_m) / o_.cell_z_m() - 0.5, o_.n_z, j0, tz);
     double sum = 0.0, weight = 0.0;
     for (int a = 0; a < 2; ++a)
       for (int b = 0; b < 2; ++b) {
@@ -75,7 +74,6 @@ class CellInterpolator {
   }
   const CoarseGrainOptions &o_;
   const std::vector<double> &mass_;
-  double hr_, hz_;
 };
 
 // Mean and standard error over snapshots, per cell.
@@ -116,20 +114,6 @@ const char *to_string(StressComponent c)
     return "phiz";
   }
   return "?";
-}
-
-double StressField::r_m(std::size_t ir) const
-{
-  const auto &o = options.grid;
-  return o.r_min_m +
-         (static_cast<double>(ir) + 0.5) * (o.r_max_m - o.r_min_m) / static_cast<double>(o.n_r);
-}
-
-double StressField::z_m(std::size_t iz) const
-{
-  const auto &o = options.grid;
-  return o.z_min_m +
-         (static_cast<double>(iz) + 0.5) * (o.z_max_m - o.z_min_m) / static_cast<double>(o.n_z);
 }
 
 StressField coarse_grain_stress(const std::vector<ParticleFrame> &particles,
@@ -260,7 +244,7 @@ std::vector<StressLayer> layer_means(const StressField &f, double g)
 {
   if (!(g > 0.0)) throw std::invalid_argument(fmt::format("layer_means: g = {} m/s^2", g));
   const auto &o = f.options.grid;
-  const double hz = (o.z_max_m - o.z_min_m) / static_cast<double>(o.n_z);
+  const double hz = o.cell_z_m();
   std::vector<StressLayer> out(o.n_z);
   for (std::size_t iz = 0; iz < o.n_z; ++iz) {
     StressLayer &l = out[iz];

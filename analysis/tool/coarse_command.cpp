@@ -106,7 +106,7 @@ int run_coarse(const CoarseArgs &args)
     progress.done(k, fmt::format("step {}", steps[k]));
   }
   const auto o = cell_grid(info, frames, args.grid);
-  const double bin = (o.r_max_m - o.r_min_m) / static_cast<double>(o.n_r);
+  const double bin = o.cell_r_m();
 
   const auto t0 = std::chrono::steady_clock::now();
   const auto field = splitbottom::coarse_grain(frames, o);

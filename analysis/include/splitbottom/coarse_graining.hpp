@@ -42,6 +42,18 @@ struct CoarseGrainOptions {
   double fine_cell_m = 0.0; // > 0: convolve on a fine grid of this cell size (<= w/2); 0: direct
   bool images = true;       // fold the kernel back at the walls (see above)
   std::int64_t type = 1;    // grains of this type (the deck's mobile grains), 0 for all
+
+  // The cells: their sizes and centres.
+  double cell_r_m() const { return (r_max_m - r_min_m) / static_cast<double>(n_r); }
+  double cell_z_m() const { return (z_max_m - z_min_m) / static_cast<double>(n_z); }
+  double r_centre_m(std::size_t ir) const
+  {
+    return r_min_m + (static_cast<double>(ir) + 0.5) * cell_r_m();
+  }
+  double z_centre_m(std::size_t iz) const
+  {
+    return z_min_m + (static_cast<double>(iz) + 0.5) * cell_z_m();
+  }
 };
 
 struct CoarseGrainedField {
@@ -53,8 +65,8 @@ struct CoarseGrainedField {
   // omega of the mass in the cell: its mass-weighted mean over the snapshots; 0 where no mass
   std::vector<double> omega_rad_per_s, omega_error_rad_per_s;
 
-  double r_m(std::size_t ir) const;
-  double z_m(std::size_t iz) const;
+  double r_m(std::size_t ir) const { return options.r_centre_m(ir); }
+  double z_m(std::size_t iz) const { return options.z_centre_m(iz); }
   std::size_t index(std::size_t ir, std::size_t iz) const { return ir + options.n_r * iz; }
 };
 

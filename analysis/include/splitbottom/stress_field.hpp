@@ -48,8 +48,8 @@ struct StressField {
   Tensor contact_Pa, contact_error_Pa, kinetic_Pa, kinetic_error_Pa;
   std::vector<double> pressure_Pa, pressure_error_Pa; // total
 
-  double r_m(std::size_t ir) const;
-  double z_m(std::size_t iz) const;
+  double r_m(std::size_t ir) const { return options.grid.r_centre_m(ir); }
+  double z_m(std::size_t iz) const { return options.grid.z_centre_m(iz); }
   std::size_t index(std::size_t ir, std::size_t iz) const { return ir + options.grid.n_r * iz; }
   double contact(StressComponent c, std::size_t cell) const
   {
