@@ -14,6 +14,13 @@ std::array<double, 3> ContactSample::unit_normal() const
   return {branch_m[0] / d, branch_m[1] / d, branch_m[2] / d};
 }
 
+std::array<double, 3> ContactSample::centre2_m() const
+{
+  const auto n = unit_normal();
+  const double back = radius2_m - 0.5 * overlap_m;
+  return {point_m[0] - n[0] * back, point_m[1] - n[1] * back, point_m[2] - n[2] * back};
+}
+
 ContactSet make_contact_set(const ContactFrame &contacts, const ParticleFrame &particles,
                             std::int64_t mobile_type)
 {

@@ -203,10 +203,7 @@ StressField coarse_grain_stress(const std::vector<ParticleFrame> &particles,
     }
     out.wall_pairs_left_out += contacts[k].wall_pairs_left_out;
     for (const auto &c : contacts[k].contacts) {
-      const auto n = c.unit_normal();
-      const double back = c.radius2_m - 0.5 * c.overlap_m; // contact point to centre 2
-      const Vec x2{c.point_m[0] - n[0] * back, c.point_m[1] - n[1] * back,
-                   c.point_m[2] - n[2] * back};
+      const Vec x2 = c.centre2_m();
       for (std::size_t j = 0; j < options.branch_points; ++j) {
         const double s = (static_cast<double>(j) + 0.5) / nb;
         const Vec x{x2[0] + s * c.branch_m[0], x2[1] + s * c.branch_m[1],

@@ -25,19 +25,6 @@ std::string empty_panel(const std::string &what)
                      what);
 }
 
-// Grain centres of a contact: x2 from the contact point, x1 = x2 + branch.
-std::array<std::array<double, 3>, 2> centres(const splitbottom::ContactSample &c)
-{
-  const auto n = c.unit_normal();
-  const double back = c.radius2_m - 0.5 * c.overlap_m;
-  std::array<double, 3> x2{}, x1{};
-  for (int i = 0; i < 3; ++i) {
-    x2[i] = c.point_m[i] - n[i] * back;
-    x1[i] = x2[i] + c.branch_m[i];
-  }
-  return {x2, x1};
-}
-
 // The paper's force-chain figure: a top view of the contacts of one height slab, repulsive ones
 // above `threshold` in red and the rest in grey (left), the attractive ones (right).
 std::string chains_plot(const splitbottom::ContactSet &set, const ContactsArgs &args,
@@ -49,11 +36,12 @@ std::string chains_plot(const splitbottom::ContactSet &set, const ContactsArgs &
   std::size_t n_pos = 0, n_neg = 0;
   for (const auto &c : set.contacts) {
     if (c.z_m() < args.z_min_m || c.z_m() >= args.z_max_m) continue;
-    const auto x = centres(c);
+    const auto x2 = c.centre2_m();
     auto &out = c.normal_force_N >= 0.0 ? p : q;
     ++(c.normal_force_N >= 0.0 ? n_pos : n_neg);
-    out << fmt::format("{} {} {}\n{} {} {}\n\n", 1e3 * x[0][0], 1e3 * x[0][1], c.normal_force_N,
-                       1e3 * x[1][0], 1e3 * x[1][1], c.normal_force_N);
+    out << fmt::format("{} {} {}\n{} {} {}\n\n", 1e3 * x2[0], 1e3 * x2[1], c.normal_force_N,
+                       1e3 * (x2[0] + c.branch_m[0]), 1e3 * (x2[1] + c.branch_m[1]),
+                       c.normal_force_N);
     ++shown;
   }
   p.close();

@@ -33,6 +33,8 @@ struct ContactSample {
   double r_m() const { return std::hypot(point_m[0], point_m[1]); }
   double z_m() const { return point_m[2]; }
   std::array<double, 3> unit_normal() const; // branch / |branch|
+  std::array<double, 3> centre2_m() const;   // x(id2), back from the contact point; x(id1) =
+                                             // centre2_m() + branch_m
 };
 
 struct GrainSample {
