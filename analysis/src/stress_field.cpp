@@ -18,6 +18,7 @@ struct Basis {
   double r;
 };
 
+// On the axis (r = 0) the basis is not defined: callers check r first.
 Basis basis_at(double x, double y)
 {
   const double r = std::hypot(x, y);
@@ -134,7 +135,7 @@ StressField coarse_grain_stress(const std::vector<ParticleFrame> &particles,
   out.snapshots = particles.size();
   const std::size_t cells = o.n_r * o.n_z;
   auto selected = [&](const ParticleFrame &f, std::size_t i) {
-    return (o.type == 0 || f.type[i] == o.type) && std::hypot(f.x_m[i], f.y_m[i]) > 0.0;
+    return o.type == 0 || f.type[i] == o.type;
   };
 
   // The mean velocity field over all snapshots: sum m, m v_r, m omega, m v_z.
@@ -146,6 +147,7 @@ StressField coarse_grain_stress(const std::vector<ParticleFrame> &particles,
     for (std::size_t i = 0; i < f.size(); ++i) {
       if (!selected(f, i)) continue;
       const auto e = basis_at(f.x_m[i], f.y_m[i]);
+      if (!(e.r > 0.0)) continue; // on the axis: no azimuth
       const Vec v{f.vx_m_per_s[i], f.vy_m_per_s[i], f.vz_m_per_s[i]};
       const double vr = v[0] * e.er[0] + v[1] * e.er[1];
       const double vp = v[0] * e.ephi[0] + v[1] * e.ephi[1];
@@ -192,6 +194,7 @@ StressField coarse_grain_stress(const std::vector<ParticleFrame> &particles,
     for (std::size_t i = 0; i < f.size(); ++i) {
       if (!selected(f, i)) continue;
       const auto e = basis_at(f.x_m[i], f.y_m[i]);
+      if (!(e.r > 0.0)) continue;
       const double z = f.z_m[i];
       const Vec V{mean_at(out.v_r_m_per_s, e.r, z), mean_at(out.omega_rad_per_s, e.r, z) * e.r,
                   mean_at(out.v_z_m_per_s, e.r, z)};
@@ -208,10 +211,10 @@ StressField coarse_grain_stress(const std::vector<ParticleFrame> &particles,
         const double s = (static_cast<double>(j) + 0.5) / nb;
         const Vec x{x2[0] + s * c.branch_m[0], x2[1] + s * c.branch_m[1],
                     x2[2] + s * c.branch_m[2]};
-        const double r = std::hypot(x[0], x[1]);
-        if (!(r > 0.0)) continue;
-        cylindrical(c.force_N, c.branch_m, basis_at(x[0], x[1]), 1.0 / nb, q);
-        if (contact_kernel.add(r, x[2], q)) ++out.contact_samples;
+        const auto e = basis_at(x[0], x[1]);
+        if (!(e.r > 0.0)) continue;
+        cylindrical(c.force_N, c.branch_m, e, 1.0 / nb, q);
+        if (contact_kernel.add(e.r, x[2], q)) ++out.contact_samples;
       }
     }
     auto ks = kinetic_kernel.take();
@@ -232,10 +235,6 @@ StressField coarse_grain_stress(const std::vector<ParticleFrame> &particles,
   mean_and_error(pressure, out.pressure_Pa, out.pressure_error_Pa);
   return out;
 }
-
-} // namespace splitbottom
-
-namespace splitbottom {
 
 std::vector<StressLayer> layer_means(const StressField &f, double g)
 {
