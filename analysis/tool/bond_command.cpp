@@ -45,6 +45,28 @@ std::ofstream open_output_file(const std::string &path)
   return out;
 }
 
+std::vector<std::int64_t> steps_with_both_dumps(const splitbottom::RunSnapshots &snapshots)
+{
+  const auto particle_steps = snapshots.particle_steps();
+  std::vector<std::int64_t> steps;
+  for (const auto s : snapshots.contact_steps())
+    if (std::binary_search(particle_steps.begin(), particle_steps.end(), s)) steps.push_back(s);
+  return steps;
+}
+
+std::vector<std::int64_t> steps_from_angle(const splitbottom::RunInfo &info,
+                                           std::vector<std::int64_t> steps, double skip_angle_rad)
+{
+  const double rad_per_step = info.rotation_rate_rad_per_s * info.timestep_s;
+  steps.erase(std::remove_if(steps.begin(), steps.end(),
+                             [&](std::int64_t s) {
+                               return (static_cast<double>(s) + 0.5) * rad_per_step <
+                                      skip_angle_rad;
+                             }),
+              steps.end());
+  return steps;
+}
+
 LoadedRun load_run(const SnapshotArgs &args)
 {
   LoadedRun run;
@@ -55,10 +77,7 @@ LoadedRun load_run(const SnapshotArgs &args)
   run.law.kc_N_per_m = args.kc_N_per_m.value_or(run.info.kc_N_per_m);
   splitbottom::validate(run.law); // std::invalid_argument: exit 2
   const splitbottom::RunSnapshots snapshots(args.run);
-  const auto particle_steps = snapshots.particle_steps();
-  std::vector<std::int64_t> steps;
-  for (const auto s : snapshots.contact_steps())
-    if (std::binary_search(particle_steps.begin(), particle_steps.end(), s)) steps.push_back(s);
+  auto steps = steps_with_both_dumps(snapshots);
   if (steps.empty())
     throw std::runtime_error(
         fmt::format("{}: no step with both a particle and a contact dump", args.run));
@@ -70,14 +89,7 @@ LoadedRun load_run(const SnapshotArgs &args)
   } else if (!args.all) {
     steps = {steps.back()};
   } else if (args.skip_angle_rad > 0.0) {
-    // half a step of slack: a snapshot exactly at the angle is kept
-    const double rad_per_step = run.info.rotation_rate_rad_per_s * run.info.timestep_s;
-    steps.erase(std::remove_if(steps.begin(), steps.end(),
-                               [&](std::int64_t s) {
-                                 return (static_cast<double>(s) + 0.5) * rad_per_step <
-                                        args.skip_angle_rad;
-                               }),
-                steps.end());
+    steps = steps_from_angle(run.info, std::move(steps), args.skip_angle_rad);
     if (steps.empty())
       throw std::runtime_error(fmt::format("{}: no snapshot after {} rad of rotation (the run "
                                            "turned {} rad)",

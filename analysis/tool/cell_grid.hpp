@@ -17,6 +17,13 @@ namespace sbtool {
 
 void add_cell_grid_options(CLI::App &cmd, CellGridArgs &args);
 
+// The mobile grains (type 1) of a frame: their mean radius and the height of the highest centre.
+// Throws std::runtime_error when the frame has none.
+struct MobileGrains {
+  double mean_radius_m = 0.0, top_m = 0.0;
+};
+MobileGrains mobile_grains(const splitbottom::ParticleFrame &frame);
+
 // Cells of bin_radii mean radii of the mobile grains (type 1) of the last frame, from Ri to Ro
 // and from the bottom to two radii above the highest grain. Throws std::runtime_error when that
 // frame has no mobile grains.

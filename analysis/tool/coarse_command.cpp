@@ -1,6 +1,7 @@
 #include "cell_grid.hpp"
 #include "commands.hpp"
 #include "progress.hpp"
+#include "snapshot_args.hpp"
 
 #include "splitbottom/coarse_graining.hpp"
 #include "splitbottom/profile_io.hpp"
@@ -34,21 +35,27 @@ void add_cell_grid_options(CLI::App &cmd, CellGridArgs &args)
       ->check(CLI::Range(0.0, 0.5));
 }
 
+MobileGrains mobile_grains(const splitbottom::ParticleFrame &f)
+{
+  MobileGrains m;
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < f.size(); ++i)
+    if (f.type[i] == 1) {
+      m.mean_radius_m += f.radius_m[i];
+      m.top_m = std::max(m.top_m, f.z_m[i]);
+      ++n;
+    }
+  if (n == 0) throw std::runtime_error(fmt::format("{}: no mobile grains (type 1)", f.source));
+  m.mean_radius_m /= static_cast<double>(n);
+  return m;
+}
+
 splitbottom::CoarseGrainOptions cell_grid(const splitbottom::RunInfo &info,
                                           const std::vector<splitbottom::ParticleFrame> &frames,
                                           const CellGridArgs &args)
 {
-  double a_sum = 0.0, z_top = 0.0;
-  std::size_t n = 0;
-  for (std::size_t i = 0; i < frames.back().size(); ++i)
-    if (frames.back().type[i] == 1) {
-      a_sum += frames.back().radius_m[i];
-      z_top = std::max(z_top, frames.back().z_m[i]);
-      ++n;
-    }
-  if (n == 0)
-    throw std::runtime_error(fmt::format("{}: no mobile grains (type 1)", frames.back().source));
-  const double a = a_sum / static_cast<double>(n);
+  const auto mobile = mobile_grains(frames.back());
+  const double a = mobile.mean_radius_m, z_top = mobile.top_m;
   splitbottom::CoarseGrainOptions o;
   o.r_min_m = info.cell.inner_radius_m;
   o.r_max_m = info.cell.outer_radius_m;
@@ -66,10 +73,7 @@ std::vector<std::int64_t> steps_after(const splitbottom::RunInfo &info,
                                       const std::vector<std::int64_t> &steps, double skip_angle_rad,
                                       const std::string &run)
 {
-  const double rad_per_step = info.rotation_rate_rad_per_s * info.timestep_s;
-  std::vector<std::int64_t> out;
-  for (const auto s : steps) // half a step of slack: a snapshot exactly at the angle is kept
-    if ((static_cast<double>(s) + 0.5) * rad_per_step >= skip_angle_rad) out.push_back(s);
+  const auto out = steps_from_angle(info, steps, skip_angle_rad);
   if (out.size() < 2)
     throw std::runtime_error(fmt::format("{}: {} snapshot(s) after {} rad; the errors need two or "
                                          "more",

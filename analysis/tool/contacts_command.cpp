@@ -16,15 +16,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// gnuplot refuses an empty data file: a panel that says so instead
-std::string empty_panel(const std::string &what)
-{
-  return fmt::format("set label 1 '{}' at graph 0.5, 0.5 center\nset xrange [0:1]\nset yrange "
-                     "[0:1]\nplot -1 notitle\nunset label 1\nset xrange [*:*]\nset yrange "
-                     "[*:*]\n",
-                     what);
-}
-
 // The paper's force-chain figure: a top view of the contacts of one height slab, repulsive ones
 // above `threshold` in red and the rest in grey (left), the attractive ones (right).
 std::string chains_plot(const splitbottom::ContactSet &set, const ContactsArgs &args,
@@ -53,11 +44,11 @@ std::string chains_plot(const splitbottom::ContactSet &set, const ContactsArgs &
   s += n_pos ? fmt::format("plot {} using 1:2:($3 > {} ? 0xd62728 : 0xbbbbbb) with lines lc rgb "
                            "variable notitle\n",
                            gp_quote(pos.string()), args.threshold_N)
-             : empty_panel("no repulsive contacts");
+             : gp_empty_panel("no repulsive contacts");
   s += fmt::format("set title 'attractive ({})'\n", n_neg);
   s += n_neg ? fmt::format("plot {} using 1:2 with lines lc rgb '#1f77b4' notitle\n",
                            gp_quote(neg.string()))
-             : empty_panel("no attractive contacts");
+             : gp_empty_panel("no attractive contacts");
   return s + "unset multiplot\n";
 }
 
@@ -95,7 +86,7 @@ std::string overlap_plot(const splitbottom::ContactSet &set, const splitbottom::
                   "'f_n [N]'\nset key top left\n";
   for (int side = 0; side < 2; ++side)
     s += fmt::format("set title '{} the band'\n", side_name[side]) +
-         (plots[side].empty() ? empty_panel("no contacts") : plots[side] + "\n");
+         (plots[side].empty() ? gp_empty_panel("no contacts") : plots[side] + "\n");
   return s + "unset multiplot\n";
 }
 

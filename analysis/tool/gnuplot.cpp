@@ -135,4 +135,12 @@ GnuplotJob checked_job(const std::string &gnuplot, const std::string &out, int w
   return job;
 }
 
+std::string gp_empty_panel(const std::string &what)
+{
+  return fmt::format("set label 1 {} at graph 0.5, 0.5 center\nset xrange [0:1]\nset yrange "
+                     "[0:1]\nplot -1 notitle\nunset label 1\nset xrange [*:*]\nset yrange "
+                     "[*:*]\n",
+                     gp_quote(what));
+}
+
 } // namespace sbtool

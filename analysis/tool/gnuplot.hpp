@@ -11,6 +11,10 @@ namespace sbtool {
 // gnuplot single-quoted string.
 std::string gp_quote(const std::string &s);
 
+// A panel that says `what` in its middle: gnuplot refuses an empty data file or a log axis
+// without positive values, so a plot with nothing to show gets this instead.
+std::string gp_empty_panel(const std::string &what);
+
 // A scratch folder for the script and its data: removed afterwards unless `keep` names it (or
 // gnuplot failed, so that the script can be inspected).
 class WorkDir {

@@ -7,7 +7,9 @@
 #include "splitbottom/contact_law.hpp"
 #include "splitbottom/contact_sample.hpp"
 #include "splitbottom/run_info.hpp"
+#include "splitbottom/run_snapshots.hpp"
 
+#include <cstdint>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -29,5 +31,13 @@ struct LoadedRun {
 LoadedRun load_run(const SnapshotArgs &args);
 
 std::ofstream open_output_file(const std::string &path);
+
+// The steps with both a particle and a contact dump, ascending.
+std::vector<std::int64_t> steps_with_both_dumps(const splitbottom::RunSnapshots &snapshots);
+
+// The steps at or after skip_angle_rad of rotation (half a step of slack: a snapshot exactly at
+// the angle is kept).
+std::vector<std::int64_t> steps_from_angle(const splitbottom::RunInfo &info,
+                                           std::vector<std::int64_t> steps, double skip_angle_rad);
 
 } // namespace sbtool

@@ -1,3 +1,4 @@
+#include "cell_grid.hpp"
 #include "commands.hpp"
 #include "gnuplot.hpp"
 
@@ -38,16 +39,8 @@ int run_snapshot(const SnapshotPlotArgs &args)
   if (steps.empty()) throw std::runtime_error(fmt::format("{}: no particle snapshot", args.run));
   const std::int64_t step = args.step.value_or(steps.back());
   const auto f = snapshots.particles(step); // throws for a step that is not there
-  double a = 0.0, z_top = 0.0;
-  std::size_t n = 0;
-  for (std::size_t i = 0; i < f.size(); ++i)
-    if (f.type[i] == 1) {
-      a += f.radius_m[i];
-      z_top = std::max(z_top, f.z_m[i]);
-      ++n;
-    }
-  if (n == 0) throw std::runtime_error(fmt::format("{}: no mobile grains (type 1)", f.source));
-  a /= static_cast<double>(n);
+  const auto mobile = mobile_grains(f);
+  const double a = mobile.mean_radius_m, z_top = mobile.top_m;
   // the top layer: the mobile grains within two mean diameters of the highest; the front slab:
   // |y| < 2 <a> (all grains, glued ones included, as the paper's picture)
   WorkDir dir("");

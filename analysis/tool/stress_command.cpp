@@ -2,6 +2,7 @@
 #include "commands.hpp"
 #include "gnuplot.hpp"
 #include "progress.hpp"
+#include "snapshot_args.hpp"
 
 #include "splitbottom/contact_sample.hpp"
 #include "splitbottom/run_info.hpp"
@@ -136,11 +137,8 @@ int run_stress(const StressArgs &args)
 
   const auto info = splitbottom::read_run_info(args.run);
   const splitbottom::RunSnapshots snapshots(args.run);
-  const auto particle_steps = snapshots.particle_steps();
-  std::vector<std::int64_t> both;
-  for (const auto s : snapshots.contact_steps())
-    if (std::binary_search(particle_steps.begin(), particle_steps.end(), s)) both.push_back(s);
-  const auto steps = steps_after(info, both, args.skip_angle_rad, args.run);
+  const auto steps =
+      steps_after(info, steps_with_both_dumps(snapshots), args.skip_angle_rad, args.run);
   std::vector<splitbottom::ParticleFrame> frames;
   std::vector<splitbottom::ContactSet> contacts;
   Progress progress("stress: reading snapshots", steps.size());
@@ -200,9 +198,7 @@ int run_stress(const StressArgs &args)
                     {"kinetic_pressure_Pa", l.kinetic_pressure_Pa},
                     {"sigma_zz_Pa", l.sigma_zz_Pa},
                     {"weight_above_Pa", l.weight_above_Pa}});
-    std::ofstream out(args.json_out);
-    if (!out) throw std::runtime_error(fmt::format("{}: cannot open for writing", args.json_out));
-    out << j.dump(1) << '\n';
+    open_output_file(args.json_out) << j.dump(1) << '\n';
   }
   if (!args.plot_out.empty()) {
     WorkDir dir("");

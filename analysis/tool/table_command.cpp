@@ -252,9 +252,7 @@ std::string write_force_plot(const std::vector<splitbottom::SweepRow> &rows, con
                          "'<Bo^s_l>', {0} using 1:($5 > 0 ? $5 : 1/0) with linespoints pt 5 title "
                          "'<Bo^a_l>'\n",
                          gp_quote(bond.string()))
-           : "set label 1 'no positive Bond number (kc = 0 only)' at graph 0.5, 0.5 center\n"
-             "unset logscale y\nset yrange [0:1]\nplot -1 notitle\nunset label 1\n"
-             "set yrange [*:*]\n";
+           : "unset logscale y\n" + gp_empty_panel("no positive Bond number (kc = 0 only)");
   s += "unset logscale y\nset xlabel 'p [Pa]'\nset ylabel '<f> [N]'\n";
   s += each("1:2", "with points pt 7 ps 0.7") +
        fmt::format(", {} using 1:3 with lines lc black dt 2 title 'Shaebani'\n",
