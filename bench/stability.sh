@@ -39,8 +39,8 @@ for kc in $kcs; do
     status=ok
     short_shear "$dir" "$np" "$scale" "$packing" "$kc" "$angle" -var dt_frac "$f" \
       -var thermo_every 100 || status=failed
-    # thermo rows: step time progress rotated KE inertial atoms
-    kemax=$(awk '$1 ~ /^[0-9]+$/ && NF == 7 { if ($5 !~ /^[-+0-9.eE]+$/) { print "nan"; exit }
+    # thermo rows: step time progress rotated KE inertial atoms sink
+    kemax=$(awk '$1 ~ /^[0-9]+$/ && NF == 8 { if ($5 !~ /^[-+0-9.eE]+$/) { print "nan"; exit }
       if ($5 + 0 > m) m = $5 + 0 } END { if (m != "") print m }' "$dir/screen.txt" | tail -n 1)
     steps=$(sed -n 's/.*, \([0-9]*\) steps for.*/\1/p' "$dir/screen.txt" | head -n 1)
     dt=$(sed -n 's/.*dt = \([0-9.eE+-]*\) s.*/\1/p' "$dir/screen.txt" | head -n 1)

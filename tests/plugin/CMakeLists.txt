@@ -34,6 +34,7 @@ splitbottom_plugin_test(test_plugin_loading)
 splitbottom_plugin_test(test_coefficients)
 splitbottom_plugin_test(test_restart_mpi)
 splitbottom_plugin_test(test_cohesion)
+splitbottom_plugin_test(test_floor_backstop)
 
 # the tiny split-bottom scene end to end: one run (a ctest fixture, about a minute on 2 ranks),
 # then checks of its output with the analysis library
