@@ -1,14 +1,16 @@
 #!/usr/bin/env bash
-# Cost against accuracy of the band's numbers (kc = 0): each cheaper choice against the most
-# resolved run, one knob at a time.
+# Cost against accuracy of the band's numbers (kc = 0): each choice against the half scene (the
+# most resolved run affordable in every knob but scale), one knob at a time.
 #
 #   bench/speed-accuracy.sh [--np 2] [--runs out/campaign] [--results bench/results/speed-accuracy]
-#                           [--variants "tiny small dt12.5 x8 window0.3 window0.2 window0.1 cg0 cg1 cg2"]
+#                           [--variants "tiny small paper dt12.5 dt50 x8 x2 window0.3 window0.2
+#                                        window0.1 cg0 cg1 cg2"]
 #                           [--reference half]
 #
 # Variants (inputs/run-scene; the half scene at t_c/25 and 4x rotation unless named):
 #   reference  the half scene: every other choice is compared with it
-#   tiny, small  the cell at 1/4 and 1/3 scale (0.5 rad)
+#   tiny, small, paper  the cell at 1/4, 1/3 and full scale (0.5 rad): paper is the one
+#              variant more resolved (in scale) than the reference
 #   dtF        dt = t_c/F (dt12.5, dt50, ...)
 #   xS         rotation sped up S times (x8, x2, ...)
 #   windowW    the reference run averaged over W rad after the 0.1 rad transient; its cost is
@@ -25,7 +27,7 @@ source "$(dirname "${BASH_SOURCE[0]}")/../tools/common.sh"
 np=$(nproc)
 runs=$ROOT/out/campaign
 results=$ROOT/bench/results/speed-accuracy
-variants="tiny small dt12.5 x8 window0.3 window0.2 window0.1 cg0 cg1 cg2"
+variants="tiny small paper dt12.5 dt50 x8 x2 window0.3 window0.2 window0.1 cg0 cg1 cg2"
 reference=half
 args=("$@")
 while [[ $# -gt 0 ]]; do
@@ -46,7 +48,7 @@ run_variant() {
   local label=$1 scene=$reference out=$runs extra=()
   case $label in
     reference) ;;
-    tiny|small) scene=$label extra=(--var angle=$total_angle --var snapshot_every=0.1) ;;
+    tiny|small|paper) scene=$label extra=(--var angle=$total_angle --var snapshot_every=0.1) ;;
     dt*) out=$runs/variants/$label extra=(--var "dt_frac=${label#dt}") ;;
     x*) out=$runs/variants/$label extra=(--var "speedup=${label#x}") ;;
     *) echo "speed-accuracy: unknown variant '$label'" >&2; return 2 ;;
