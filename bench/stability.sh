@@ -40,8 +40,10 @@ for kc in $kcs; do
     short_shear "$dir" "$np" "$scale" "$packing" "$kc" "$angle" -var dt_frac "$f" \
       -var thermo_every 100 || status=failed
     # thermo rows: step time progress rotated KE inertial atoms sink
-    kemax=$(awk '$1 ~ /^[0-9]+$/ && NF == 8 { if ($5 !~ /^[-+0-9.eE]+$/) { print "nan"; exit }
-      if ($5 + 0 > m) m = $5 + 0 } END { if (m != "") print m }' "$dir/screen.txt" | tail -n 1)
+    kemax=$(awk '/^ *Step / { rows = 1; next } /^Loop time/ { rows = 0 }
+      rows && NF == 8 { if ($5 !~ /^[-+0-9.eE]+$/) { bad = 1; exit }
+      if ($5 + 0 > m) m = $5 + 0 } END { if (bad) print "nan"; else if (m != "") print m }' \
+      "$dir/screen.txt")
     steps=$(sed -n 's/.*, \([0-9]*\) steps for.*/\1/p' "$dir/screen.txt" | head -n 1)
     dt=$(sed -n 's/.*dt = \([0-9.eE+-]*\) s.*/\1/p' "$dir/screen.txt" | head -n 1)
     warned=no; grep -q 'WARNING.*time step' "$dir/screen.txt" && warned=yes
