@@ -9,8 +9,8 @@
 #
 # Variants (inputs/run-scene; the half scene at t_c/25 and 4x rotation unless named):
 #   reference  the half scene: every other choice is compared with it
-#   tiny, small, paper  the cell at 1/4, 1/3 and full scale (0.5 rad): paper is the one
-#              variant more resolved (in scale) than the reference
+#   tiny, small, paper  the cell at 1/4, 1/3 and full scale (0.5 rad): paper is more resolved
+#              than the reference in scale, as dt50 and x2 are in time step and rotation rate
 #   dtF        dt = t_c/F (dt12.5, dt50, ...)
 #   xS         rotation sped up S times (x8, x2, ...)
 #   windowW    the reference run averaged over W rad after the 0.1 rad transient; its cost is
