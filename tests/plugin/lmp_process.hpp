@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -69,6 +70,16 @@ inline LmpRun run_lmp(const std::string &name, const std::string &deck, int npro
   text << in.rdbuf();
   run.output = text.str();
   return run;
+}
+
+// The number printed after `key ` in the run's output (a deck's `print "KEY value"`); a missing key
+// is a test failure.
+inline double value_of(const LmpRun &run, const std::string &key)
+{
+  std::smatch m;
+  const std::regex re(key + " ([-+0-9.eE]+)");
+  if (!std::regex_search(run.output, m, re)) ADD_FAILURE() << key << " missing:\n" << run.output;
+  return m.empty() ? 0.0 : std::stod(m[1]);
 }
 
 // Rows of a LAMMPS text dump (custom or local) at its last time step, as numbers.

@@ -4,8 +4,6 @@
 
 #include <gtest/gtest.h>
 
-#include <regex>
-
 using namespace splitbottom::test;
 
 namespace {
@@ -54,14 +52,6 @@ fix g mobile gravity 9.81 vector 0 0 1
 run 2500
 print "Z_AFTER $(xcm(mobile,z):%.10e)"
 )deck";
-
-double value_of(const LmpRun &run, const std::string &key)
-{
-  std::smatch m;
-  const std::regex re(key + " ([-+0-9.eE]+)");
-  if (!std::regex_search(run.output, m, re)) ADD_FAILURE() << key << " missing:\n" << run.output;
-  return m.empty() ? 0.0 : std::stod(m[1]);
-}
 
 double lift(const std::string &kc)
 {

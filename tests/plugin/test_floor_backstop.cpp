@@ -70,6 +70,7 @@ thermo_style custom step atoms v_zlow
 thermo_modify lost error format float %.10g
 thermo 20
 run $(round(0.006/0.02/dt))
+print "AMIN $(v_amin:%.10e)"
 )deck";
 }
 
@@ -108,7 +109,7 @@ TEST(FloorBackstop, TheDecksBackstopKeepsItAboveTheFloor)
   ASSERT_FALSE(line.empty());
   const auto run = sweep("backstop", line);
   ASSERT_EQ(run.exit_code, 0) << run.output;
-  const double amin = 2.0 * 0.0011 / 1.5 * 0.5; // m, parameters.lmp's a_min
+  const double amin = value_of(run, "AMIN"); // m
   const double low = lowest_centre(run);
   EXPECT_GE(low, 0.0);
   // the floor did give way (the backstop had work to do)
