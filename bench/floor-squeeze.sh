@@ -24,7 +24,9 @@ table() {
     scale=$(sed -n 's/^scale=//p' "$run/scene.env")
     [[ -n $scale ]] || { echo "floor-squeeze: $run/scene.env has no scale" >&2; return 2; }
     name=$(sed -n 's/^scene=//p' "$run/scene.env")/$(basename "$run")
-    for dump in $(ls "$run"/particles.*.dump | sort -t. -k2 -n); do
+    # by step (a sort on the whole path would split it at any dot in a folder name)
+    for step in $(ls "$run" | sed -n 's/^particles\.\([0-9]*\)\.dump$/\1/p' | sort -n); do
+      dump=$run/particles.$step.dump
       # columns: id type radius mass x y z ...; mobile grains are type 1
       awk -v name="$name" -v Rs="$(awk -v s="$scale" 'BEGIN { print s * 0.085 }')" '
         /^ITEM: TIMESTEP/ { getline; step = $1 }
