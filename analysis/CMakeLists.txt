@@ -32,6 +32,7 @@ add_library(splitbottom_analysis STATIC
   src/fit_result.cpp
   src/least_squares.cpp
   src/measure_status.cpp
+  src/plane_balance.cpp
   src/profile.cpp
   src/profile_io.cpp
   src/ries_fit.cpp

@@ -11,6 +11,7 @@ add_executable(splitbottom_analysis_tests
   erf_profile_fit_test.cpp
   filling_height_test.cpp
   force_statistics_test.cpp
+  plane_balance_test.cpp
   profile_io_test.cpp
   ries_fit_test.cpp
   run_info_test.cpp

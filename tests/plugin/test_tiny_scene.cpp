@@ -5,6 +5,7 @@
 #include <splitbottom/axisymmetric_fields.hpp>
 #include <splitbottom/chunk_io.hpp>
 #include <splitbottom/contact_sample.hpp>
+#include <splitbottom/plane_balance.hpp>
 #include <splitbottom/run_info.hpp>
 #include <splitbottom/run_snapshots.hpp>
 #include <splitbottom/stress_field.hpp>
@@ -199,6 +200,15 @@ TEST_F(TinyScene, StressFieldCarriesTheWeight)
   EXPECT_GT(mid.sigma_zz_Pa, 0.9 * mid.weight_above_Pa);
   EXPECT_LT(mid.sigma_zz_Pa, 1.1 * mid.weight_above_Pa);
   EXPECT_LT(mid.kinetic_pressure_Pa, 0.02 * mid.pressure_Pa);
+
+  // The same plane exactly: the contacts across it and the glued walls hold the weight (a force
+  // on the wrong grain of a pair would turn the contacts' share negative). Measured 0.9989.
+  std::vector<splitbottom::PlaneBalance> balances;
+  for (std::size_t k = 0; k < frames.size(); ++k)
+    balances.push_back(splitbottom::plane_balance(frames[k], contacts[k], mid.z_m, 9.81));
+  const auto b = splitbottom::mean_balance(balances);
+  EXPECT_NEAR(b.ratio(), 1.0, 0.01);
+  EXPECT_GT(b.across_N, 0.9 * b.weight_N);
 }
 
 TEST(SceneDecks, BadKnobsStopBeforeRunning)
