@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -72,14 +73,22 @@ inline LmpRun run_lmp(const std::string &name, const std::string &deck, int npro
   return run;
 }
 
-// The number printed after `key ` in the run's output (a deck's `print "KEY value"`); a missing key
+// The first number printed after `key` in `text`, past spaces and an optional '=' ("dt 1e-5",
+// "rot = 0.25"); NaN when the key is missing.
+inline double number_after(const std::string &text, const std::string &key)
+{
+  std::smatch m;
+  if (!std::regex_search(text, m, std::regex(key + " *=? *([-+0-9.eE]+)"))) return NAN;
+  return std::stod(m[1]);
+}
+
+// The number printed after `key` in the run's output (a deck's `print "KEY value"`); a missing key
 // is a test failure.
 inline double value_of(const LmpRun &run, const std::string &key)
 {
-  std::smatch m;
-  const std::regex re(key + " ([-+0-9.eE]+)");
-  if (!std::regex_search(run.output, m, re)) ADD_FAILURE() << key << " missing:\n" << run.output;
-  return m.empty() ? 0.0 : std::stod(m[1]);
+  const double v = number_after(run.output, key);
+  if (std::isnan(v)) ADD_FAILURE() << key << " missing:\n" << run.output;
+  return std::isnan(v) ? 0.0 : v;
 }
 
 // Rows of a LAMMPS text dump (custom or local) at its last time step, as numbers.

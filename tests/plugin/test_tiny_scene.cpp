@@ -25,13 +25,6 @@ namespace {
 
 const std::string decks = SPLITBOTTOM_SOURCE_DIR "/inputs/split-bottom";
 
-double number_after(const std::string &text, const std::string &key)
-{
-  std::smatch m;
-  if (!std::regex_search(text, m, std::regex(key + " *=? *([-+0-9.eE]+)"))) return NAN;
-  return std::stod(m[1]);
-}
-
 struct Grain {
   int type;
   double x, y, z;
