@@ -13,7 +13,8 @@
 #
 # Per run, into RESULTS/kc<kc>/ (small files, meant to be committed): what bench/analyse-run.sh
 # writes (the run's scene.env, the fields, the fits, the Bond numbers, force statistics, a plot)
-# and for the sweep: RESULTS/table.md, table.csv, sweep.png, forces.png (sbtool table), command.txt.
+# and for the sweep: RESULTS/table.md, table.csv, sweep.png, forces.png (sbtool table), command.txt
+# (this command).
 # Defaults: --runs out/campaign (large dumps, not committed), --results bench/results/campaign-<scene>.
 # Exit status: 0 when every run and fit succeeded, 1 when some failed (see the table), 2 for bad usage.
 BUILD_TARGETS="ludingplugin sbtool"
@@ -94,7 +95,13 @@ for kc in $kcs; do [[ -f $results/kc$kc/fit.json ]] && folders+=("$results/kc$kc
 [[ ${#folders[@]} -gt 0 ]] || { echo "campaign: no run was analysed" >&2; exit 1; }
 (cd "$results" && "$sbtool" table --in "${folders[@]#"$results/"}" --markdown table.md \
   --csv table.csv --plot sweep.png --force-plot forces.png) || failed+=("table: a fit or a Bond number failed")
-echo "bench/campaign.sh ${args[*]}" >"$results/command.txt"
+# quoted, so that it runs again as written (--kc "0 200"); notes on how the runs were made belong
+# in RESULTS/notes.txt, which this leaves alone
+{
+  printf 'bench/campaign.sh'
+  for a in "${args[@]}"; do [[ $a =~ [[:space:]] ]] && printf ' "%s"' "$a" || printf ' %s' "$a"; done
+  printf '\n'
+} >"$results/command.txt"
 
 if [[ ${#failed[@]} -gt 0 ]]; then
   printf 'campaign: %s\n' "${failed[@]}" >&2
