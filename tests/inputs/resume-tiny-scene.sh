@@ -2,7 +2,7 @@
 # An interrupted shear continues from its last restart file: run the tiny scene in two segments
 # (--var segment_angle) and compare with the same run in one go, with a newer restart file cut
 # short (a run killed while writing it) in the way. And a bad knob stops run-scene before
-# anything runs.
+# anything runs, and --packing shears a given packing without filling again.
 #
 #   resume-tiny-scene.sh <inputs/run-scene> <folder with packings/ of the tiny scene> <work folder>
 set -euo pipefail
@@ -20,6 +20,23 @@ status=0
 [[ $status -eq 2 ]] || fail "speedup = -2: exit $status, not 2"
 grep -q 'speedup = -2 must be > 0' "$work/bad.txt" || fail "speedup = -2 not named: $(cat "$work/bad.txt")"
 [[ -z $(ls "$work/bad/packings" 2>/dev/null) ]] || fail "speedup = -2: something was written"
+
+# --packing shears a given packing: a missing one is named and nothing is written; a knob that
+# would make a new fill (mu) reaches the shear, while the fill is not made again
+status=0
+"$run_scene" --scene tiny --packing "$work/none.restart" --out "$work/nopk" >"$work/nopk.txt" 2>&1 || status=$?
+[[ $status -eq 2 ]] || fail "--packing of a missing file: exit $status, not 2"
+grep -q -- "--packing $work/none.restart: no such file" "$work/nopk.txt" || fail "missing packing not named: $(cat "$work/nopk.txt")"
+[[ ! -e $work/nopk/tiny ]] || fail "missing packing: a run folder was written"
+given=$(ls "$packings"/*.restart | head -n 1)
+"$run_scene" --scene tiny --kc 0 --np 1 --var angle=0.01 --var snapshot_every=0.01 --var mu=0.02 \
+  --packing "$given" --out "$work/pk" >"$work/pk.txt" 2>&1 || { cat "$work/pk.txt"; fail "--packing run"; }
+[[ -z $(ls "$work/pk/packings" 2>/dev/null) ]] || fail "--packing: a new fill was made"
+grep -q "filling" "$work/pk.txt" && fail "--packing: run-scene filled the cell"
+grep -qx "packing=$given" "$work/pk/tiny/kc0/scene.env" || fail "scene.env does not name the given packing"
+grep -qx "mu=0.02" "$work/pk/tiny/kc0/scene.env" || fail "scene.env does not record mu = 0.02"
+grep -q "^pair_coeff .*linear_history [0-9.e+-]* [0-9.e+-]* 0.02$" "$work/pk/tiny/kc0/log.0.lammps" ||
+  fail "the shear did not use mu = 0.02"
 
 "$run_scene" "${knobs[@]}" --out "$work/one" >"$work/one.txt" 2>&1 || { cat "$work/one.txt"; fail "reference run"; }
 status=0
