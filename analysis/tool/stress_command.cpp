@@ -18,6 +18,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <stdexcept>
 
 namespace sbtool {
@@ -184,29 +185,37 @@ int run_stress(const StressArgs &args)
              probe->sigma_zz_Pa, probe->weight_above_Pa,
              probe->sigma_zz_Pa / std::max(probe->weight_above_Pa, 1e-300));
   // the same plane exactly, from the contacts: what holds the weight, and what the row mean adds
-  std::vector<splitbottom::PlaneBalance> per_snapshot;
-  for (std::size_t k = 0; k < frames.size(); ++k)
-    per_snapshot.push_back(
-        splitbottom::plane_balance(frames[k], contacts[k], probe->z_m, args.gravity_m_per_s2));
-  const auto balance = splitbottom::mean_balance(per_snapshot);
+  // (not for a scene without mobile grains above that height, such as a synthetic lattice)
+  std::optional<splitbottom::PlaneBalance> balance;
+  try {
+    std::vector<splitbottom::PlaneBalance> per_snapshot;
+    for (std::size_t k = 0; k < frames.size(); ++k)
+      per_snapshot.push_back(
+          splitbottom::plane_balance(frames[k], contacts[k], probe->z_m, args.gravity_m_per_s2));
+    balance = splitbottom::mean_balance(per_snapshot);
+  } catch (const std::invalid_argument &e) {
+    fmt::print("no momentum balance there: {}\n", e.what());
+  }
   const double area = std::acos(-1.0) * (o.r_max_m * o.r_max_m - o.r_min_m * o.r_min_m);
-  fmt::print("momentum balance there: weight above {:.4g} N = {:.4g} N through contacts across "
-             "the plane + {:.3g} N from the glued walls, ratio {:.4f}. The row mean of sigma_zz "
-             "times the area ({:.4g} m^2), {:.4g} N, counts the glued walls' contacts across the "
-             "plane as well ({:.3g} N, {:.2f} % of the weight): a grain pressed into a rough wall "
-             "pushes the glued grains above and below it apart\n",
-             balance.weight_N, balance.across_N, balance.walls_N, balance.ratio(), area,
-             probe->sigma_zz_Pa * area, balance.walls_across_N,
-             100.0 * balance.walls_across_N / balance.weight_N);
+  if (balance)
+    fmt::print("momentum balance there: weight above {:.4g} N = {:.4g} N through contacts across "
+               "the plane + {:.3g} N from the glued walls, ratio {:.4f}. The row mean of sigma_zz "
+               "times the area ({:.4g} m^2), {:.4g} N, counts the glued walls' contacts across the "
+               "plane as well ({:.3g} N, {:.2f} % of the weight): a grain pressed into a rough "
+               "wall pushes the glued grains above and below it apart\n",
+               balance->weight_N, balance->across_N, balance->walls_N, balance->ratio(), area,
+               probe->sigma_zz_Pa * area, balance->walls_across_N,
+               100.0 * balance->walls_across_N / balance->weight_N);
   if (!args.json_out.empty()) {
     nlohmann::json j;
     j["command"] = what;
-    j["balance"] = {{"z_m", balance.z_m},
-                    {"weight_N", balance.weight_N},
-                    {"across_N", balance.across_N},
-                    {"walls_N", balance.walls_N},
-                    {"walls_across_N", balance.walls_across_N},
-                    {"row_mean_sigma_zz_times_area_N", probe->sigma_zz_Pa * area}};
+    if (balance)
+      j["balance"] = {{"z_m", balance->z_m},
+                      {"weight_N", balance->weight_N},
+                      {"across_N", balance->across_N},
+                      {"walls_N", balance->walls_N},
+                      {"walls_across_N", balance->walls_across_N},
+                      {"row_mean_sigma_zz_times_area_N", probe->sigma_zz_Pa * area}};
     j["snapshots"] = field.snapshots;
     j["width_m"] = o.width_m;
     j["gravity_m_per_s2"] = args.gravity_m_per_s2;
