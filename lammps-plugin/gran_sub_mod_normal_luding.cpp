@@ -15,6 +15,7 @@
    Luding's adhesive elasto-plastic normal contact (sub model "luding")
 
    pair_coeff * * luding k1 eta_n0 kp kc phi_f ...
+   pair_coeff * * luding/fn k1 eta_n0 kp kc phi_f ...  (friction limit mu |f_n|)
 
    History: one value per contact, the maximum overlap dm. It is a scalar,
    so it keeps its sign when a contact moves between owners.
@@ -128,12 +129,20 @@ double GranSubModNormalLuding::calculate_forces()
 }
 
 /* ----------------------------------------------------------------------
-   Coulomb limit mu (f_n + kc delta), Luding (2008): measured from the
+   Coulomb limit mu |f_n + kc delta|, Luding (2008): measured from the
    adhesive limit, so that contacts under tension still carry friction.
-   Reduces to the stock |f_n| for kc = 0.
+   luding/fn uses mu |f_n|; both reduce to the stock |f_n| for kc = 0.
 ------------------------------------------------------------------------- */
 
 void GranSubModNormalLuding::set_fncrit()
 {
-  Fncrit = std::fabs(gm->Fntot + law.kc * gm->delta);
+  Fncrit = law.friction_normal_force(gm->Fntot, gm->delta);
+}
+
+/* ---------------------------------------------------------------------- */
+
+GranSubModNormalLudingFn::GranSubModNormalLudingFn(GranularModel *gm, LAMMPS *lmp) :
+    GranSubModNormalLuding(gm, lmp)
+{
+  law.friction_from_adhesive_limit = false;
 }

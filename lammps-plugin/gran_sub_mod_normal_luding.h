@@ -14,6 +14,7 @@
 #ifdef GRAN_SUB_MOD_CLASS
 // clang-format off
 GranSubModStyle(luding,GranSubModNormalLuding,NORMAL);
+GranSubModStyle(luding/fn,GranSubModNormalLudingFn,NORMAL);
 // clang-format on
 #else
 
@@ -49,6 +50,14 @@ namespace Granular_NS {
     static constexpr double ADHESIVE_TOLERANCE = 1.0e-10;
 
     double k1, kp, kc, phi_f;
+    // Coulomb limit from the adhesive limit, mu |f_n + kc delta| (Luding 2008); else mu |f_n|
+    bool friction_from_adhesive_limit = true;
+
+    // the normal force that bounds friction, given the total normal force (damping included)
+    double friction_normal_force(double fn_total, double delta) const
+    {
+      return std::fabs(friction_from_adhesive_limit ? fn_total + kc * delta : fn_total);
+    }
 
     // delta* = kp / (kp - k1) phi_f a12: overlap at which k2 reaches kp
     double plastic_limit(double a12) const { return kp / (kp - k1) * phi_f * a12; }
@@ -110,6 +119,16 @@ namespace Granular_NS {
 
    protected:
     LudingLaw law;
+  };
+
+  /* ----------------------------------------------------------------------
+     The same law with the Coulomb limit mu |f_n| of the other normal models
+     (as MercuryDPM): cohesion then does not delay sliding.
+  ------------------------------------------------------------------------- */
+
+  class GranSubModNormalLudingFn : public GranSubModNormalLuding {
+   public:
+    GranSubModNormalLudingFn(class GranularModel *, class LAMMPS *);
   };
 
 }    // namespace Granular_NS

@@ -26,6 +26,7 @@ struct PluginSubModel {
 // the sub models this plugin adds to pair granular
 const PluginSubModel plugin_sub_models[] = {
     {"luding", &creator<GranSubModNormalLuding>, NORMAL},
+    {"luding/fn", &creator<GranSubModNormalLudingFn>, NORMAL},
 };
 }    // namespace
 

@@ -287,7 +287,7 @@ void PairGranularPlugin::compute_fast(int eflag, int vflag)
       const double damp_prefactor = c.damp;
       double Fntot = s.force + (-damp_prefactor * vnnr);
       if (c.limit_damping && Fntot < 0.0) Fntot = 0.0;
-      const double Fncrit = fabs(Fntot + c.law.kc * delta);
+      const double Fncrit = c.law.friction_normal_force(Fntot, delta);
 
       // tangential force: linear_history
       double fs[3];

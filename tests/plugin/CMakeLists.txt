@@ -29,6 +29,7 @@ function(splitbottom_plugin_test name)
 endfunction()
 
 splitbottom_plugin_test(test_luding_law)
+splitbottom_plugin_test(test_friction_limit)
 
 splitbottom_plugin_test(test_plugin_loading)
 splitbottom_plugin_test(test_coefficients)

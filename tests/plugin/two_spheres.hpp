@@ -28,12 +28,14 @@ struct LudingParams {
   double kp = 110.0;  // N/m
   double kc = 50.0;   // N/m
   double phi_f = 0.05;
-  double a1 = 1.1e-3; // m
-  double a2 = 1.1e-3; // m
+  double a1 = 1.1e-3;           // m
+  double a2 = 1.1e-3;           // m
+  std::string model = "luding"; // or luding/fn: friction limit mu |f_n|
 
   std::string coeffs() const
   {
-    return "luding " + num(k1) + " " + num(eta) + " " + num(kp) + " " + num(kc) + " " + num(phi_f);
+    return model + " " + num(k1) + " " + num(eta) + " " + num(kp) + " " + num(kc) + " " +
+           num(phi_f);
   }
 };
 
