@@ -19,13 +19,13 @@ status=0
 "$run_scene" --scene tiny --var speedup=-2 --out "$work/bad" >"$work/bad.txt" 2>&1 || status=$?
 [[ $status -eq 2 ]] || fail "speedup = -2: exit $status, not 2"
 grep -q 'speedup = -2 must be > 0' "$work/bad.txt" || fail "speedup = -2 not named: $(cat "$work/bad.txt")"
-[[ -z $(ls "$work/bad/packings" 2>/dev/null) ]] || fail "speedup = -2: something was written"
+[[ ! -e $work/bad ]] || fail "speedup = -2: something was written"
 status=0
 "$run_scene" --scene tiny --var normal_model=hooke --out "$work/bad" >"$work/bad.txt" 2>&1 || status=$?
 [[ $status -eq 2 ]] || fail "normal_model = hooke: exit $status, not 2"
 grep -q "normal_model = 'hooke' must be luding or luding/fn" "$work/bad.txt" ||
   fail "normal_model = hooke not named: $(cat "$work/bad.txt")"
-[[ -z $(ls "$work/bad/packings" 2>/dev/null) ]] || fail "normal_model = hooke: something was written"
+[[ ! -e $work/bad ]] || fail "normal_model = hooke: something was written"
 
 # --packing shears a given packing: a missing one is named and nothing is written; a knob that
 # would make a new fill (mu) reaches the shear, while the fill is not made again; so does the
@@ -34,7 +34,7 @@ status=0
 "$run_scene" --scene tiny --packing "$work/none.restart" --out "$work/nopk" >"$work/nopk.txt" 2>&1 || status=$?
 [[ $status -eq 2 ]] || fail "--packing of a missing file: exit $status, not 2"
 grep -q -- "--packing $work/none.restart: no such file" "$work/nopk.txt" || fail "missing packing not named: $(cat "$work/nopk.txt")"
-[[ ! -e $work/nopk/tiny ]] || fail "missing packing: a run folder was written"
+[[ ! -e $work/nopk ]] || fail "missing packing: something was written"
 given=$(ls "$packings"/*.restart | head -n 1)
 "$run_scene" --scene tiny --kc 0 --np 1 --var angle=0.01 --var snapshot_every=0.01 --var mu=0.02 \
   --var normal_model=luding/fn --packing "$given" --out "$work/pk" >"$work/pk.txt" 2>&1 || { cat "$work/pk.txt"; fail "--packing run"; }
