@@ -77,4 +77,18 @@ PlaneBalance mean_balance(const std::vector<PlaneBalance> &balances)
   return m;
 }
 
+PlaneBalance plane_balance(const std::vector<ParticleFrame> &frames,
+                           const std::vector<ContactSet> &contacts, double z_m, double g_m_per_s2,
+                           std::int64_t mobile_type)
+{
+  if (frames.size() != contacts.size())
+    throw std::invalid_argument(fmt::format("plane_balance: {} particle frames but {} contact sets",
+                                            frames.size(), contacts.size()));
+  std::vector<PlaneBalance> per_snapshot;
+  per_snapshot.reserve(frames.size());
+  for (std::size_t k = 0; k < frames.size(); ++k)
+    per_snapshot.push_back(plane_balance(frames[k], contacts[k], z_m, g_m_per_s2, mobile_type));
+  return mean_balance(per_snapshot);
+}
+
 } // namespace splitbottom

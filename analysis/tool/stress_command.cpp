@@ -188,11 +188,7 @@ int run_stress(const StressArgs &args)
   // (not for a scene without mobile grains above that height, such as a synthetic lattice)
   std::optional<splitbottom::PlaneBalance> balance;
   try {
-    std::vector<splitbottom::PlaneBalance> per_snapshot;
-    for (std::size_t k = 0; k < frames.size(); ++k)
-      per_snapshot.push_back(
-          splitbottom::plane_balance(frames[k], contacts[k], probe->z_m, args.gravity_m_per_s2));
-    balance = splitbottom::mean_balance(per_snapshot);
+    balance = splitbottom::plane_balance(frames, contacts, probe->z_m, args.gravity_m_per_s2);
   } catch (const std::invalid_argument &e) {
     fmt::print("no momentum balance there: {}\n", e.what());
   }

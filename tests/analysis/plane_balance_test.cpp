@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <stdexcept>
+#include <vector>
 
 namespace {
 
@@ -94,6 +95,24 @@ TEST(PlaneBalance, MeanOfSnapshots)
   b.z_m += 1e-3;
   EXPECT_THROW(splitbottom::mean_balance({a, b}), std::invalid_argument);
   EXPECT_THROW(splitbottom::mean_balance({}), std::invalid_argument);
+}
+
+TEST(PlaneBalance, OverSnapshotsIsTheMeanOfEach)
+{
+  Column c, d;
+  d.set.contacts[0].force_N[2] *= 2.0; // more force across the plane in the second snapshot
+  const auto a = splitbottom::plane_balance(c.f, c.set, plane, g);
+  const auto b = splitbottom::plane_balance(d.f, d.set, plane, g);
+  const std::vector<ParticleFrame> frames{c.f, d.f};
+  const auto m =
+      splitbottom::plane_balance(frames, std::vector<ContactSet>{c.set, d.set}, plane, g);
+  EXPECT_DOUBLE_EQ(m.across_N, 0.5 * (a.across_N + b.across_N));
+  EXPECT_DOUBLE_EQ(m.walls_N, a.walls_N);
+  EXPECT_THROW(splitbottom::plane_balance(frames, std::vector<ContactSet>{c.set}, plane, g),
+               std::invalid_argument);
+  EXPECT_THROW(
+      splitbottom::plane_balance(std::vector<ParticleFrame>{}, std::vector<ContactSet>{}, plane, g),
+      std::invalid_argument);
 }
 
 TEST(PlaneBalance, BadInputNamesTheValue)

@@ -196,10 +196,7 @@ TEST_F(TinyScene, StressFieldCarriesTheWeight)
 
   // The same plane exactly: the contacts across it and the glued walls hold the weight (a force
   // on the wrong grain of a pair would turn the contacts' share negative). Measured 0.9989.
-  std::vector<splitbottom::PlaneBalance> balances;
-  for (std::size_t k = 0; k < frames.size(); ++k)
-    balances.push_back(splitbottom::plane_balance(frames[k], contacts[k], mid.z_m, 9.81));
-  const auto b = splitbottom::mean_balance(balances);
+  const auto b = splitbottom::plane_balance(frames, contacts, mid.z_m, 9.81);
   EXPECT_NEAR(b.ratio(), 1.0, 0.01);
   EXPECT_GT(b.across_N, 0.9 * b.weight_N);
 }

@@ -43,4 +43,10 @@ PlaneBalance plane_balance(const ParticleFrame &particles, const ContactSet &con
 // Mean of several snapshots' balances at the same height (grains_above: the mean, rounded).
 PlaneBalance mean_balance(const std::vector<PlaneBalance> &balances);
 
+// The mean balance at height z over snapshots: frames[k] with contacts[k]. Throws
+// std::invalid_argument when the two differ in length or are empty, and as plane_balance.
+PlaneBalance plane_balance(const std::vector<ParticleFrame> &frames,
+                           const std::vector<ContactSet> &contacts, double z_m, double g_m_per_s2,
+                           std::int64_t mobile_type = 1);
+
 } // namespace splitbottom
