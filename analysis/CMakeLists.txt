@@ -11,6 +11,7 @@ find_package(CLI11 CONFIG REQUIRED)
 
 add_library(splitbottom_analysis STATIC
   src/band_analysis.cpp
+  src/base_height.cpp
   src/axisymmetric_fields.cpp
   src/axisymmetric_kernel.cpp
   src/band_report.cpp
@@ -37,6 +38,7 @@ add_library(splitbottom_analysis STATIC
   src/profile_io.cpp
   src/ries_fit.cpp
   src/run_info.cpp
+  src/run_parameters.cpp
   src/run_snapshots.cpp
   src/snapshot_h5.cpp
   src/stress_field.cpp
@@ -48,7 +50,9 @@ add_library(splitbottom_analysis STATIC
 add_library(splitbottom::analysis ALIAS splitbottom_analysis)
 target_include_directories(splitbottom_analysis
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src
+          # the contact law's stateless kernel header (no LAMMPS includes)
+          ${PROJECT_SOURCE_DIR}/lammps-plugin)
 target_compile_features(splitbottom_analysis PUBLIC cxx_std_17)
 # GSL, HDF5, fmt and JSON stay out of the public headers, so consumers only need them at link time.
 target_link_libraries(splitbottom_analysis PRIVATE GSL::gsl fmt::fmt nlohmann_json::nlohmann_json)
@@ -78,6 +82,7 @@ add_executable(sbtool
   tool/stress_command.cpp
   tool/synth_command.cpp
   tool/table_command.cpp
+  tool/windows_command.cpp
 )
 target_link_libraries(sbtool PRIVATE splitbottom_analysis CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")

@@ -37,6 +37,8 @@ tmp=$(cd "$tmp" && pwd) # absolute: the tools print absolute paths, which are re
 trap 'rm -rf "$tmp"' EXIT
 # the packing's path names this machine's folders: keep its name only
 sed 's|^packing=.*/|packing=|' "$run/scene.env" >"$tmp/scene.env"
+# the run's parameter set (runs made before the deck wrote it have none)
+[[ ! -f $run/parameters.txt ]] || cp "$run/parameters.txt" "$tmp/"
 status=0
 "$sbtool" fields --run "$run" --skip-angle "$skip_angle" --out "$tmp/profile.csv" \
   --json "$tmp/fields.json" >"$tmp/fields.txt" 2>&1 || status=$?
@@ -59,6 +61,7 @@ if [[ $status -le 1 ]]; then
   # H and Rs as the fit used them
   H=$(sed -n 's/.*"H_m": *\([-0-9.eE+]*\).*/\1/p' "$tmp/fields.json" | head -n 1)
   Rs=$(sed -n 's/.*"split_radius_m": *\([-0-9.eE+]*\).*/\1/p' "$tmp/fields.json" | head -n 1)
+  z0=$(sed -n 's/.*"base_height_m": *\([-0-9.eE+]*\).*/\1/p' "$tmp/fit.json" | head -n 1)
   if [[ -n $forces ]]; then
     "$sbtool" forces --run "$run" --all --skip-angle "$skip_angle" --fit "$tmp/fit.json" \
       --select inside --json "$tmp/forces.json" >"$tmp/forces.txt" 2>&1 || rm -f "$tmp/forces.json"
@@ -67,7 +70,7 @@ if [[ $status -le 1 ]]; then
     --json "$tmp/stress.json" --plot "$tmp/stress.png" >"$tmp/stress.txt" 2>&1 ||
     rm -f "$tmp/stress.json"
   rm -f "$tmp/stress.csv" # one line per cell: regenerated in seconds, not kept
-  "$sbtool" plot --profile "$tmp/profile.csv" --H "$H" --Rs "$Rs" --zmin "$zmin" --zmax "$zmax" \
+  "$sbtool" plot --profile "$tmp/profile.csv" --H "$H" --Rs "$Rs" --base "${z0:-0}" --zmin "$zmin" --zmax "$zmax" \
     --what bands --out "$tmp/bands.png" >/dev/null 2>&1 || true
 fi
 if [[ $status -gt 1 || ! -f $tmp/fit.json ]]; then

@@ -51,6 +51,7 @@ target_link_libraries(splitbottom_lammps_headers INTERFACE MPI::MPI_CXX)
 option(SPLITBOTTOM_UPSTREAM_CHECK "Build LAMMPS with the luding sub model built in, and test it" OFF)
 if(SPLITBOTTOM_UPSTREAM_CHECK)
   set(_files ${CMAKE_CURRENT_LIST_DIR}/../lammps-plugin/gran_sub_mod_normal_luding.h
+             ${CMAKE_CURRENT_LIST_DIR}/../lammps-plugin/gran_sub_mod_normal_luding_kernel.h
              ${CMAKE_CURRENT_LIST_DIR}/../lammps-plugin/gran_sub_mod_normal_luding.cpp)
   string(REPLACE ";" " " _files "${_files}")
   set(_env LAMMPS_EXTRA_SRC=${_files})
@@ -68,5 +69,6 @@ if(SPLITBOTTOM_UPSTREAM_CHECK)
   # re-run the check when the dropped-in files change
   set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
     ${CMAKE_CURRENT_LIST_DIR}/../lammps-plugin/gran_sub_mod_normal_luding.h
+    ${CMAKE_CURRENT_LIST_DIR}/../lammps-plugin/gran_sub_mod_normal_luding_kernel.h
     ${CMAKE_CURRENT_LIST_DIR}/../lammps-plugin/gran_sub_mod_normal_luding.cpp)
 endif()

@@ -162,7 +162,8 @@ void PairGranularPlugin::compute(int eflag, int vflag)
 
 /* ----------------------------------------------------------------------
    true if every type pair uses exactly luding + damping velocity +
-   tangential linear_history, with no rolling, twisting, heat or rigid bodies
+   tangential linear_history or linear_nohistory, with no rolling, twisting,
+   heat or rigid bodies
 ------------------------------------------------------------------------- */
 
 bool PairGranularPlugin::setup_fast_path()
@@ -170,19 +171,25 @@ bool PairGranularPlugin::setup_fast_path()
   if (!fast_allowed || !use_history || fix_rigid) return false;
   const int n = atom->ntypes;
   fast_coeffs.assign((n + 1) * (n + 1), FastCoeffs());
+  bool spring = false, viscous = false;
   for (int i = 1; i <= n; i++) {
     for (int j = 1; j <= n; j++) {
       GranularModel *m = models_list[types_indices[i][j]];
       auto normal = dynamic_cast<GranSubModNormalLuding *>(m->normal_model);
+      const std::string &tangential = m->tangential_model->name;
       if (!normal || m->damping_model->name != "velocity" ||
-          m->tangential_model->name != "linear_history" || m->sub_models[ROLLING]->name != "none" ||
-          m->sub_models[TWISTING]->name != "none" || m->sub_models[HEAT]->name != "none")
+          (tangential != "linear_history" && tangential != "linear_nohistory") ||
+          m->sub_models[ROLLING]->name != "none" || m->sub_models[TWISTING]->name != "none" ||
+          m->sub_models[HEAT]->name != "none")
         return false;
       FastCoeffs &c = fast_coeffs[i * (n + 1) + j];
       c.law = normal->get_law();
       c.damp = normal->get_damp();
+      c.tangential_history = tangential == "linear_history" ? 1 : 0;
+      (c.tangential_history ? spring : viscous) = true;
       c.kt = m->tangential_model->get_k();
-      c.xt = m->tangential_model->coeffs[1];
+      // linear_history: kt xt mu; linear_nohistory: xt mu
+      c.xt = m->tangential_model->coeffs[c.tangential_history];
       c.mu = m->tangential_model->get_mu();
       c.limit_damping = m->limit_damping;
       c.normal_index = m->normal_model->history_index;
@@ -190,7 +197,10 @@ bool PairGranularPlugin::setup_fast_path()
     }
   }
   if (comm->me == 0)
-    utils::logmesg(lmp, "Pair granular: specialised luding/velocity/linear_history kernel\n");
+    utils::logmesg(lmp, "Pair granular: specialised luding/velocity/{} kernel\n",
+                   spring && viscous ? "linear_history,linear_nohistory"
+                       : spring      ? "linear_history"
+                                     : "linear_nohistory");
   return true;
 }
 
@@ -289,37 +299,44 @@ void PairGranularPlugin::compute_fast(int eflag, int vflag)
       if (c.limit_damping && Fntot < 0.0) Fntot = 0.0;
       const double Fncrit = c.law.friction_normal_force(Fntot, delta);
 
-      // tangential force: linear_history
       double fs[3];
       const double damp = c.xt * damp_prefactor;
       const double Fscrit = Fncrit * c.mu;
-      double *ht = &history[c.tangential_index];
-      if (history_update) {
-        const double rsht = dot3(ht, nx);
-        if ((fabs(rsht) * c.kt) > (EPSILON * Fscrit)) {
-          const double shrmag = len3(ht);
-          scale3(rsht, nx, temp);
-          sub3(ht, temp, ht);
-          const double prjmag = len3(ht);
-          scale3(prjmag > 0 ? shrmag / prjmag : 0, ht);
-        }
-        scale3(dt, vtr, temp);
-        add3(ht, temp, ht);
-      }
-      scale3(-c.kt, ht, fs);
-      scale3(damp, vtr, temp);
-      sub3(fs, temp, fs);
-      const double magfs = len3(fs);
-      if (magfs > Fscrit) {
-        if (len3(ht) != 0.0) {
-          const double magfs_inv = 1.0 / magfs;
-          scale3(Fscrit * magfs_inv, fs, ht);
-          scale3(damp, vtr, temp);
+      if (!c.tangential_history) {
+        // tangential force: linear_nohistory, viscous up to the Coulomb limit
+        const double vrel = len3(vtr);
+        const double Ft = vrel != 0.0 ? MIN(Fscrit, damp * vrel) / vrel : 0.0;
+        scale3(-Ft, vtr, fs);
+      } else {
+        // tangential force: linear_history
+        double *ht = &history[c.tangential_index];
+        if (history_update) {
+          const double rsht = dot3(ht, nx);
+          if ((fabs(rsht) * c.kt) > (EPSILON * Fscrit)) {
+            const double shrmag = len3(ht);
+            scale3(rsht, nx, temp);
+            sub3(ht, temp, ht);
+            const double prjmag = len3(ht);
+            scale3(prjmag > 0 ? shrmag / prjmag : 0, ht);
+          }
+          scale3(dt, vtr, temp);
           add3(ht, temp, ht);
-          scale3(-1.0 / c.kt, ht);
-          scale3(Fscrit * magfs_inv, fs);
-        } else {
-          zero3(fs);
+        }
+        scale3(-c.kt, ht, fs);
+        scale3(damp, vtr, temp);
+        sub3(fs, temp, fs);
+        const double magfs = len3(fs);
+        if (magfs > Fscrit) {
+          if (len3(ht) != 0.0) {
+            const double magfs_inv = 1.0 / magfs;
+            scale3(Fscrit * magfs_inv, fs, ht);
+            scale3(damp, vtr, temp);
+            add3(ht, temp, ht);
+            scale3(-1.0 / c.kt, ht);
+            scale3(Fscrit * magfs_inv, fs);
+          } else {
+            zero3(fs);
+          }
         }
       }
 
@@ -562,9 +579,7 @@ void PairGranularPlugin::report_stability()
     if (damping == "velocity") eta = normal->get_damp();
     if (damping == "mass_velocity") eta = normal->get_damp() * meff;
 
-    double omega2 = kmax / meff - 0.25 * eta * eta / (meff * meff);
-    if (omega2 <= 0.0) omega2 = kmax / meff;    // overdamped: bound by the undamped value
-    const double tc = MathConst::MY_PI / sqrt(omega2);
+    const double tc = luding_collision_time(kmax, meff, eta);
     if (tc < tc_min) {
       tc_min = tc;
       kmax_min = kmax;

@@ -52,6 +52,7 @@ class PairGranularPlugin : public PairGranular {
     Granular_NS::LudingLaw law;
     double damp, kt, xt, mu;
     int limit_damping, normal_index, tangential_index;
+    int tangential_history;    // 1: linear_history (spring), 0: linear_nohistory (viscous)
   };
   int fast_allowed;                       // user setting
   int fast_state;                         // -1: not yet decided for this run, 0: generic, 1: fast

@@ -29,6 +29,17 @@ std::size_t first_block_after(const std::vector<ChunkBlock> &blocks, const Field
   return blocks.size();
 }
 
+// One past the last block whose interval ends at or before the window end (all without one).
+std::size_t end_of_window(const std::vector<ChunkBlock> &blocks, const FieldOptions &o)
+{
+  if (o.until_time_s <= 0.0) return blocks.size();
+  const double end_steps = o.until_time_s / o.timestep_s;
+  const double tol = 1e-9 * std::max(1.0, end_steps);
+  std::size_t k = 0;
+  while (k < blocks.size() && static_cast<double>(blocks[k].timestep) <= end_steps + tol) ++k;
+  return k;
+}
+
 // Running sums for one bin over the blocks used.
 struct BinSums {
   double mass = 0.0;     // sum_k w_k, w_k = N_k <m>_k
@@ -50,6 +61,12 @@ AxisymmetricFields average_fields(const ChunkFile &file, const FieldOptions &o)
     throw std::invalid_argument("average_fields: the skip time must be >= 0");
   if (o.skip_time_s > 0.0 && o.timestep_s <= 0.0)
     throw std::invalid_argument("average_fields: skipping by time needs the time step");
+  if (!(o.until_time_s >= 0.0) || !std::isfinite(o.until_time_s) ||
+      (o.until_time_s > 0.0 && o.until_time_s <= o.skip_time_s))
+    throw std::invalid_argument("average_fields: the end time must be 0 (none) or after the skip "
+                                "time");
+  if (o.until_time_s > 0.0 && o.timestep_s <= 0.0)
+    throw std::invalid_argument("average_fields: a window end by time needs the time step");
   if (o.min_blocks < 2)
     throw std::invalid_argument("average_fields: min_blocks must be >= 2 for a standard error");
 
@@ -62,16 +79,22 @@ AxisymmetricFields average_fields(const ChunkFile &file, const FieldOptions &o)
                     c_m = file.column(o.columns.mass), c_mv = file.column(o.columns.momentum);
 
   const std::size_t first = std::max(o.skip_blocks, first_block_after(file.blocks, o));
+  const std::size_t end = end_of_window(file.blocks, o);
   if (first >= file.blocks.size())
     throw std::runtime_error(fmt::format(
         "{}: all {} blocks skipped (last block at timestep {}); skip fewer blocks or less time",
         src, file.blocks.size(), file.blocks.back().timestep));
 
+  if (end <= first)
+    throw std::runtime_error(fmt::format("{}: no block ends between the skip time {} s and the "
+                                         "window end {} s",
+                                         src, o.skip_time_s, o.until_time_s));
+
   const auto &reference = file.blocks[first];
   const std::size_t n_bins = reference.n_chunks;
   if (n_bins == 0)
     throw std::runtime_error(fmt::format("{}:{}: the block has no chunks", src, reference.line));
-  for (std::size_t k = first; k < file.blocks.size(); ++k) {
+  for (std::size_t k = first; k < end; ++k) {
     const auto &b = file.blocks[k];
     if (b.n_chunks != n_bins)
       throw std::runtime_error(fmt::format(
@@ -99,9 +122,9 @@ AxisymmetricFields average_fields(const ChunkFile &file, const FieldOptions &o)
                       src, i + 1, reference.value(i, c_r), o.columns.r));
 
   // Pass 1: sums over the blocks, giving the weighted means.
-  const std::size_t n_used = file.blocks.size() - first;
+  const std::size_t n_used = end - first;
   std::vector<BinSums> sums(n_bins);
-  for (std::size_t k = first; k < file.blocks.size(); ++k) {
+  for (std::size_t k = first; k < end; ++k) {
     const auto &b = file.blocks[k];
     for (std::size_t i = 0; i < n_bins; ++i) {
       auto &s = sums[i];
@@ -123,7 +146,7 @@ AxisymmetricFields average_fields(const ChunkFile &file, const FieldOptions &o)
 
   // Pass 2: scatter of the block values about the means.
   std::vector<double> scatter(n_bins, 0.0);
-  for (std::size_t k = first; k < file.blocks.size(); ++k) {
+  for (std::size_t k = first; k < end; ++k) {
     const auto &b = file.blocks[k];
     for (std::size_t i = 0; i < n_bins; ++i) {
       const double n = b.value(i, c_n), m = b.value(i, c_m);
@@ -144,7 +167,7 @@ AxisymmetricFields average_fields(const ChunkFile &file, const FieldOptions &o)
   f.blocks_skipped = first;
   f.blocks_used = n_used;
   f.first_timestep = reference.timestep;
-  f.last_timestep = file.blocks.back().timestep;
+  f.last_timestep = file.blocks[end - 1].timestep;
   f.min_blocks = o.min_blocks;
   f.bins_total = n_bins;
   for (std::size_t i = 0; i < n_bins; ++i) {

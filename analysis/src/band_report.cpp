@@ -38,6 +38,7 @@ std::string band_analysis_json(const BandAnalysis &a)
 {
   nlohmann::json j;
   j["H_m"] = a.H_m;
+  j["base_height_m"] = a.base_height_m; // z0: the laws use z - z0 and H - z0
   j["Rs_m"] = a.Rs_m;
   j["z_over_H_range"] = {a.zmin_over_H, a.zmax_over_H};
   j["rows_fitted"] = a.rows_ok();
@@ -47,7 +48,7 @@ std::string band_analysis_json(const BandAnalysis &a)
   for (const auto &row : a.rows) {
     nlohmann::json r = fit_json(row.erf);
     r["z_m"] = row.z_m;
-    r["z_over_H"] = row.z_m / a.H_m;
+    r["z_over_H"] = a.z_over_H(row.z_m);
     r["n_points"] = row.n_points;
     rows.push_back(std::move(r));
   }
@@ -75,7 +76,7 @@ void write_band_rows_csv(std::ostream &out, const BandAnalysis &a)
 {
   out << "z,z_over_H,status,A1,A1_err,A2,A2_err,Rc,Rc_err,W,W_err,chi2,dof,reason\n";
   for (const auto &row : a.rows) {
-    out << fmt::format("{},{},{}", row.z_m, row.z_m / a.H_m, to_string(row.erf.status));
+    out << fmt::format("{},{},{}", row.z_m, a.z_over_H(row.z_m), to_string(row.erf.status));
     for (const char *name : {"A1", "A2", "Rc", "W"}) {
       if (const auto *p = row.erf.find(name))
         out << fmt::format(",{},{}", p->value, p->error);
@@ -93,8 +94,10 @@ void write_band_rows_csv(std::ostream &out, const BandAnalysis &a)
 std::string band_analysis_summary(const BandAnalysis &a)
 {
   std::string s;
-  s += fmt::format("H = {:.5g} m, Rs = {:.5g} m, z/H range [{:g}, {:g}]: {} of {} rows fitted",
-                   a.H_m, a.Rs_m, a.zmin_over_H, a.zmax_over_H, a.rows_ok(), a.rows.size());
+  s += fmt::format("H = {:.5g} m, base z0 = {:.5g} m (laws in z - z0, depth {:.5g} m), Rs = "
+                   "{:.5g} m, z/H range [{:g}, {:g}]: {} of {} rows fitted",
+                   a.H_m, a.base_height_m, a.depth_m(), a.Rs_m, a.zmin_over_H, a.zmax_over_H,
+                   a.rows_ok(), a.rows.size());
   if (a.rows_outside_range > 0)
     s += fmt::format(" ({} rows outside the range)", a.rows_outside_range);
   s += "\n\n";
@@ -102,7 +105,7 @@ std::string band_analysis_summary(const BandAnalysis &a)
   s += fmt::format("{:>9} {:>6}  {:<14} {:>10}{:12} {:>10}{:12} {:>9}\n", "z [m]", "z/H", "status",
                    "Rc [m]", "", "W [m]", "", "chi2/dof");
   for (const auto &row : a.rows) {
-    s += fmt::format("{:>9.5f} {:>6.3f}  {:<14}", row.z_m, row.z_m / a.H_m,
+    s += fmt::format("{:>9.5f} {:>6.3f}  {:<14}", row.z_m, a.z_over_H(row.z_m),
                      to_string(row.erf.status));
     if (row.erf.ok()) {
       const auto &Rc = row.erf.at("Rc");

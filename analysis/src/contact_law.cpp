@@ -1,5 +1,7 @@
 #include "splitbottom/contact_law.hpp"
 
+#include "gran_sub_mod_normal_luding_kernel.h"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -28,24 +30,34 @@ double reduced_radius_m(double a1_m, double a2_m)
   return 2.0 * a1_m * a2_m / (a1_m + a2_m);
 }
 
+namespace {
+
+// The law's closed forms live in the plugin's stateless kernel header, shared with LAMMPS.
+LAMMPS_NS::Granular_NS::LudingLaw kernel(const LudingParameters &law)
+{
+  LAMMPS_NS::Granular_NS::LudingLaw k{};
+  k.k1 = law.k1_N_per_m;
+  k.kp = law.kp_N_per_m;
+  k.kc = law.kc_N_per_m;
+  k.phi_f = law.phi_f;
+  return k;
+}
+
+} // namespace
+
 double plastic_limit_overlap_m(const LudingParameters &law, double a12_m)
 {
-  return law.kp_N_per_m / (law.kp_N_per_m - law.k1_N_per_m) * law.phi_f * a12_m;
+  return kernel(law).plastic_limit(a12_m);
 }
 
 double unloading_stiffness_N_per_m(const LudingParameters &law, double max_overlap_m, double a12_m)
 {
-  const double limit = plastic_limit_overlap_m(law, a12_m);
-  const double dm = std::clamp(max_overlap_m, 0.0, limit);
-  return law.k1_N_per_m + (law.kp_N_per_m - law.k1_N_per_m) * dm / limit;
+  return kernel(law).k2(std::max(max_overlap_m, 0.0), plastic_limit_overlap_m(law, a12_m));
 }
 
 double pulloff_force_N(const LudingParameters &law, double max_overlap_m, double a12_m)
 {
-  const double limit = plastic_limit_overlap_m(law, a12_m);
-  const double dm = std::clamp(max_overlap_m, 0.0, limit);
-  const double k2 = unloading_stiffness_N_per_m(law, dm, a12_m);
-  return -law.kc_N_per_m * (k2 - law.k1_N_per_m) / (k2 + law.kc_N_per_m) * dm;
+  return kernel(law).pulloff_force(std::max(max_overlap_m, 0.0), a12_m);
 }
 
 } // namespace splitbottom

@@ -13,13 +13,13 @@ namespace splitbottom {
 
 std::optional<double> BandGeometry::centre_m(double z_m) const
 {
-  return unger_band_centre(z_m, beta, H_m, Rs_m);
+  return unger_band_centre(z_m - base_height_m, beta, H_m - base_height_m, Rs_m);
 }
 
 std::optional<double> BandGeometry::width_m(double z_m) const
 {
-  if (!(z_m >= 0.0 && z_m <= H_m)) return std::nullopt;
-  return ries_width(z_m, Wtop_m, gamma, H_m);
+  if (!(z_m >= base_height_m && z_m <= H_m)) return std::nullopt;
+  return ries_width(z_m - base_height_m, Wtop_m, gamma, H_m - base_height_m);
 }
 
 namespace {
@@ -41,6 +41,7 @@ BandGeometry band_geometry(const BandAnalysis &analysis)
   BandGeometry g;
   g.H_m = analysis.H_m;
   g.Rs_m = analysis.Rs_m;
+  g.base_height_m = analysis.base_height_m;
   g.beta = analysis.unger.value("beta");
   g.Wtop_m = analysis.ries.value("Wtop");
   g.gamma = analysis.ries.value("gamma");
@@ -85,6 +86,8 @@ BandGeometry parse_band_geometry_json(std::istream &in, const std::string &sourc
   BandGeometry g;
   g.H_m = number(need(j, "H_m", ""), "H_m");
   g.Rs_m = number(need(j, "Rs_m", ""), "Rs_m");
+  // fits written before the base height was recorded measured z from the floor
+  g.base_height_m = j.contains("base_height_m") ? number(j["base_height_m"], "base_height_m") : 0.0;
   g.beta = fit_parameter("unger", "beta");
   g.Wtop_m = fit_parameter("ries", "Wtop");
   g.gamma = fit_parameter("ries", "gamma");

@@ -190,7 +190,9 @@ bool operator==(const RunInfo &a, const RunInfo &b)
          a.scale == b.scale && a.speedup == b.speedup &&
          a.rotation_rate_rad_per_s == b.rotation_rate_rad_per_s && a.timestep_s == b.timestep_s &&
          a.steps == b.steps && a.angle_rad == b.angle_rad && a.cell == b.cell &&
-         a.shear_line == b.shear_line && a.scene_env == b.scene_env;
+         a.shear_line == b.shear_line && a.scene_env == b.scene_env &&
+         a.parameters.has_value() == b.parameters.has_value() &&
+         (!a.parameters || a.parameters->entries == b.parameters->entries);
 }
 
 RunInfo make_run_info(const std::string &folder, const SceneEnv &env, const ShearLine &shear)
@@ -250,7 +252,22 @@ RunInfo read_run_info(const fs::path &run_folder)
     throw std::runtime_error(fmt::format("{}: not a folder", run_folder.string()));
   const auto shear = read_shear_line(run_folder);
   const auto env = read_scene_env(run_folder / "scene.env");
-  return make_run_info(run_folder.string(), env, shear);
+  auto run = make_run_info(run_folder.string(), env, shear);
+  run.parameters = find_run_parameters(run_folder);
+  if (const auto &p = run.parameters) {
+    auto check = [&](const char *what, double in_file, double in_shear) {
+      if (!same_value(in_file, in_shear))
+        throw std::runtime_error(fmt::format("{}: {} = {} contradicts {} ({}): files of two "
+                                             "different runs?",
+                                             p->source, what, in_file, shear.source, in_shear));
+    };
+    check("law.kc_N_per_m", p->law.kc_N_per_m, shear.kc_N_per_m);
+    check("drive.rotation_rate_rad_per_s", p->rotation_rate_rad_per_s,
+          shear.rotation_rate_rad_per_s);
+    check("time.timestep_s", p->timestep_s, shear.timestep_s);
+    check("drive.steps", static_cast<double>(p->steps), static_cast<double>(shear.steps));
+  }
+  return run;
 }
 
 } // namespace splitbottom

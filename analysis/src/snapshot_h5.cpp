@@ -8,6 +8,7 @@
 #include <array>
 #include <charconv>
 #include <set>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -650,6 +651,9 @@ SnapshotWriter::SnapshotWriter(const fs::path &out, const RunInfo &run,
   write_attribute(ctx, root, "/", "nominal_filling_height_m", run.cell.nominal_filling_height_m);
   write_attribute(ctx, root, "/", "shear_line", run.shear_line);
   write_attribute(ctx, root, "/", "scene_env", join_env(run.scene_env));
+  // the run's parameter set (parameters.txt), when it has one
+  if (run.parameters)
+    write_attribute(ctx, root, "/", "parameters", join_env(run.parameters->entries));
   s.particles = create_group(ctx, root, "/", "particles");
   s.contacts = create_group(ctx, root, "/", "contacts");
 }
@@ -837,6 +841,10 @@ SnapshotFile::SnapshotFile(const fs::path &path) : state_(std::make_unique<State
       read_number_attribute<double>(ctx, root, "/", "nominal_filling_height_m");
   run.shear_line = read_string_attribute(ctx, root, "/", "shear_line");
   run.scene_env = split_env(ctx, read_string_attribute(ctx, root, "/", "scene_env"));
+  if (H5Aexists(root, "parameters") > 0) {
+    std::istringstream text(read_string_attribute(ctx, root, "/", "parameters"));
+    run.parameters = parse_run_parameters(text, path.string() + ":/parameters");
+  }
 }
 
 SnapshotFile::SnapshotFile(SnapshotFile &&) noexcept = default;

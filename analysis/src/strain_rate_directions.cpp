@@ -39,7 +39,7 @@ OmegaGradient band_omega_gradient(const BandGeometry &band)
 {
   return [band](double r_m, double z_m) -> std::optional<std::array<double, 2>> {
     const double h = 1e-4 * band.H_m;
-    if (!(z_m - h > 0.0 && z_m + h < band.H_m)) return std::nullopt;
+    if (!(z_m - h > band.base_height_m && z_m + h < band.H_m)) return std::nullopt;
     const auto Rc = band.centre_m(z_m), Rc_lo = band.centre_m(z_m - h),
                Rc_hi = band.centre_m(z_m + h);
     const auto W = band.width_m(z_m), W_lo = band.width_m(z_m - h), W_hi = band.width_m(z_m + h);

@@ -197,6 +197,9 @@ SweepRow read_sweep_row(const fs::path &folder)
   const auto fit = read_json(fit_file);
   row.H_m = number(fit, "H_m", fit_file);
   row.Rs_m = number(fit, "Rs_m", fit_file);
+  if (fit.contains("base_height_m")) row.base_height_m = number(fit, "base_height_m", fit_file);
+  if (const fs::path params = folder / "parameters.txt"; fs::exists(params))
+    row.parameters = read_run_parameters(params).label();
   if (!fit.contains("z_over_H_range") || !fit["z_over_H_range"].is_array() ||
       fit["z_over_H_range"].size() != 2)
     throw std::runtime_error(fmt::format("{}: no z_over_H_range [min, max]", fit_file.string()));
@@ -258,14 +261,15 @@ SweepRow read_sweep_row(const fs::path &folder)
 
 std::string sweep_table_markdown(const std::vector<SweepRow> &rows)
 {
-  std::string s = "| kc (N/m) | Bo | A1 | A2 | H (m) | beta | z/H range | Wtop (m) | gamma | "
-                  "(Rs - Rc)/d top | W/d top | shear (core s) |\n";
-  s += "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  std::string s = "| kc (N/m) | set | Bo | A1 | A2 | H (m) | z0 (m) | beta | z/H range | Wtop (m) "
+                  "| gamma | (Rs - Rc)/d top | W/d top | shear (core s) |\n";
+  s += "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto &r : by_kc(rows))
-    s += fmt::format("| {:g} | {} | {} | {} | {:.4f} | {} | {:g}-{:g} | {} | {} | {} | {} | {:.0f} "
-                     "|\n",
-                     r.kc_N_per_m, r.bond_number ? pm(r.bond_number) : r.bond_status, pm(r.A1),
-                     pm(r.A2), r.H_m, r.beta ? pm(r.beta) : r.unger_status, r.zmin_over_H,
+    s += fmt::format("| {:g} | {} | {} | {} | {} | {:.4f} | {:.5f} | {} | {:g}-{:g} | {} | {} | {} "
+                     "| {} | {:.0f} |\n",
+                     r.kc_N_per_m, r.parameters.empty() ? "-" : r.parameters,
+                     r.bond_number ? pm(r.bond_number) : r.bond_status, pm(r.A1), pm(r.A2), r.H_m,
+                     r.base_height_m, r.beta ? pm(r.beta) : r.unger_status, r.zmin_over_H,
                      r.zmax_over_H, r.Wtop_m ? pm(r.Wtop_m) : r.ries_status,
                      r.gamma ? pm(r.gamma) : r.ries_status, pm(shift_in_diameters(r)),
                      pm(width_in_diameters(r)), r.shear_core_seconds);
@@ -294,17 +298,17 @@ std::string sweep_table_csv(const std::vector<SweepRow> &rows)
       "beta,beta_err,Wtop_m,Wtop_err_m,gamma,gamma_err,top_z_over_H,Rc_top_m,"
       "Rc_top_err_m,W_top_m,W_top_err_m,unger_status,ries_status,bond_status,"
       "shear_core_seconds,force_layers,force_ratio_to_shaebani,attractive_fraction,alpha,"
-      "alpha_err,f0,f0_err,source\n";
+      "alpha_err,f0,f0_err,source,base_height_m,parameters\n";
   for (const auto &r : by_kc(rows))
     s += fmt::format(
         "{:g},{},{},{},{:.10g},{:.10g},{:.10g},{:g},{:g},{},{},{},{:.6g},{},{},{},{},{},"
-        "{:.1f},{},{:.6g},{:.6g},{},{},{}\n",
+        "{:.1f},{},{:.6g},{:.6g},{},{},{},{:.10g},{}\n",
         r.kc_N_per_m, csv_pair(r.bond_number), csv_pair(r.A1), csv_pair(r.A2), r.H_m, r.Rs_m,
         r.mean_diameter_m, r.zmin_over_H, r.zmax_over_H, csv_pair(r.beta), csv_pair(r.Wtop_m),
         csv_pair(r.gamma), r.top_z_over_H, csv_pair(r.Rc_top_m), csv_pair(r.W_top_m),
         r.unger_status, r.ries_status, r.bond_status, r.shear_core_seconds, r.force_layers,
         r.force_ratio_to_shaebani, r.attractive_fraction, csv_pair(r.tail_alpha),
-        csv_pair(r.tail_f0), r.source);
+        csv_pair(r.tail_f0), r.source, r.base_height_m, r.parameters);
   return s;
 }
 

@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <fstream>
 #include <stdexcept>
+#include <string_view>
 #include <vector>
 
 namespace sbtool {
@@ -31,10 +32,12 @@ void add_snapshot_options(CLI::App &cmd, SnapshotArgs &args)
   cmd.add_option("--layers", args.layers, "Height layers (pressure levels) from 0 to H")
       ->capture_default_str()
       ->check(CLI::Range(1, 1000));
-  cmd.add_option("--k1", args.k1_N_per_m, "Loading stiffness k1 [N/m]")->capture_default_str();
-  cmd.add_option("--kp", args.kp_N_per_m, "Limit unloading stiffness kp [N/m]")
-      ->capture_default_str();
-  cmd.add_option("--phi-f", args.phi_f, "Plastic limit fraction phi_f [-]")->capture_default_str();
+  cmd.add_option("--k1", args.k1_N_per_m,
+                 "Loading stiffness k1 [N/m] (default: the run's parameters.txt)");
+  cmd.add_option("--kp", args.kp_N_per_m,
+                 "Limit unloading stiffness kp [N/m] (default: the run's parameters.txt)");
+  cmd.add_option("--phi-f", args.phi_f,
+                 "Plastic limit fraction phi_f [-] (default: the run's parameters.txt)");
   cmd.add_option("--kc", args.kc_N_per_m, "Adhesion stiffness kc [N/m] (default: the run's)");
 }
 
@@ -67,15 +70,38 @@ std::vector<std::int64_t> steps_from_angle(const splitbottom::RunInfo &info,
   return steps;
 }
 
+splitbottom::LudingParameters law_of_run(const splitbottom::RunInfo &info, const SnapshotArgs &args)
+{
+  splitbottom::LudingParameters law;
+  if (info.parameters) {
+    law = info.parameters->law;
+  } else if (!(args.k1_N_per_m && args.kp_N_per_m && args.phi_f)) {
+    throw std::runtime_error(fmt::format("{}: no parameters.txt, the run's contact law (a run "
+                                         "made before the deck wrote it): give --k1, --kp and "
+                                         "--phi-f",
+                                         info.folder));
+  }
+  law.kc_N_per_m = info.kc_N_per_m;
+  // a flag given overrides the run's value, and says so when it differs
+  auto apply = [&](const char *name, const std::optional<double> &given, double &value) {
+    if (!given) return;
+    if (*given != value && (info.parameters || name == std::string_view("kc")))
+      fmt::print("override: {} = {} instead of the run's {}\n", name, *given, value);
+    value = *given;
+  };
+  apply("k1", args.k1_N_per_m, law.k1_N_per_m);
+  apply("kp", args.kp_N_per_m, law.kp_N_per_m);
+  apply("phi_f", args.phi_f, law.phi_f);
+  apply("kc", args.kc_N_per_m, law.kc_N_per_m);
+  splitbottom::validate(law); // std::invalid_argument: exit 2
+  return law;
+}
+
 LoadedRun load_run(const SnapshotArgs &args)
 {
   LoadedRun run;
   run.info = splitbottom::read_run_info(args.run);
-  run.law.k1_N_per_m = args.k1_N_per_m;
-  run.law.kp_N_per_m = args.kp_N_per_m;
-  run.law.phi_f = args.phi_f;
-  run.law.kc_N_per_m = args.kc_N_per_m.value_or(run.info.kc_N_per_m);
-  splitbottom::validate(run.law); // std::invalid_argument: exit 2
+  run.law = law_of_run(run.info, args);
   const splitbottom::RunSnapshots snapshots(args.run);
   auto steps = steps_with_both_dumps(snapshots);
   if (steps.empty())

@@ -24,6 +24,9 @@ struct FitArgs {
   std::string H;           // a height in m, or "auto": take it from fields_json
   std::string fields_json; // written by `sbtool fields --json`
   std::string Rs;          // a radius in m, or "auto": the cell's, from fields_json
+  // the base z0 of the flow: "auto" (fields_json's glued bottom layer), "floor" (0) or a height in
+  // m; "" : auto with fields_json, floor without
+  std::string base;
   double zmin_over_H = 0.1;
   double zmax_over_H = 1.0;
   bool absolute_sigma = false;
@@ -43,6 +46,7 @@ struct FieldsArgs {
   std::size_t skip_blocks = 0;
   double skip_time_s = 0.0;
   double skip_angle_rad = -1.0; // < 0: not given (with --run: 0.1 unless another skip is given)
+  double until_angle_rad = 0.0; // > 0: the window ends there (the approach to the steady state)
   bool skip_blocks_given = false;
   bool skip_time_given = false;
   std::size_t min_blocks = 3;
@@ -85,6 +89,7 @@ struct PlotArgs {
   std::string what = "bands";
   double H_m = 0.0;
   double Rs_m = 0.0;
+  double base_height_m = 0.0; // z0, as `fit --base`
   double zmin_over_H = 0.1;
   double zmax_over_H = 1.0;
   std::string gnuplot = "gnuplot";
@@ -99,8 +104,8 @@ struct SnapshotArgs {
   std::optional<std::int64_t> step; // default: the last step with both dumps
   bool all = false;                 // pool every step with both dumps
   double skip_angle_rad = 0.0;      // with all: leave out the steps before this rotation angle
-  double k1_N_per_m = 100.0, kp_N_per_m = 110.0, phi_f = 0.05;
-  std::optional<double> kc_N_per_m; // default: the run's
+  // the contact law comes from the run's parameters.txt; these override it (and say so)
+  std::optional<double> k1_N_per_m, kp_N_per_m, phi_f, kc_N_per_m;
   std::size_t layers = 5;
 };
 
@@ -187,5 +192,15 @@ struct TableArgs {
 };
 CLI::App *add_table_command(CLI::App &app, TableArgs &args);
 int run_table(const TableArgs &args);
+
+struct WindowsArgs {
+  std::string run;
+  double every_rad = 0.1;
+  double zmin_over_H = 0.1;
+  double zmax_over_H = 0.9;
+  std::string csv_out;
+};
+CLI::App *add_windows_command(CLI::App &app, WindowsArgs &args);
+int run_windows(const WindowsArgs &args);
 
 } // namespace sbtool

@@ -1,17 +1,21 @@
 #include "commands.hpp"
 
 #include "splitbottom/axisymmetric_fields.hpp"
+#include "splitbottom/base_height.hpp"
 #include "splitbottom/chunk_io.hpp"
 #include "splitbottom/fields_report.hpp"
 #include "splitbottom/run_info.hpp"
+#include "splitbottom/run_snapshots.hpp"
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <optional>
 #include <stdexcept>
 
@@ -60,6 +64,10 @@ CLI::App *add_fields_command(CLI::App &app, FieldsArgs &args)
       ->check(CLI::NonNegativeNumber)
       ->excludes(skip_time)
       ->excludes(skip_blocks);
+  cmd->add_option("--until-angle", args.until_angle_rad,
+                  "Use only blocks that end by this rotation angle [rad]: with --skip-angle, a "
+                  "window of the run, to follow its approach to the steady state")
+      ->check(CLI::PositiveNumber);
   cmd->callback([&args, skip_time, skip_blocks]() {
     args.skip_time_given = skip_time->count() > 0;
     args.skip_blocks_given = skip_blocks->count() > 0;
@@ -118,10 +126,20 @@ int run_fields(const FieldsArgs &args)
   options.skip_time_s =
       skip_angle >= 0.0 ? (1.0 - kSkipAngleSlack) * skip_angle / rot : args.skip_time_s;
   options.skip_blocks = args.skip_blocks;
+  if (args.until_angle_rad > 0.0) {
+    if (timestep <= 0.0) throw std::runtime_error("--until-angle needs --timestep (or --run)");
+    // a block that ends within the slack after the angle counts as ending at it
+    options.until_time_s = (1.0 + kSkipAngleSlack) * args.until_angle_rad / rot;
+  }
   options.min_blocks = args.min_blocks;
   options.columns.r = args.r_column;
   options.columns.z = args.z_column;
   const auto fields = splitbottom::average_fields(file, options);
+
+  // the base of the flow, from the glued grains of the run's first particle snapshot
+  const auto base = args.run.empty()
+                        ? std::nullopt
+                        : splitbottom::measure_run_base_height(splitbottom::RunSnapshots(args.run));
 
   if (args.out == "-")
     splitbottom::write_fields_csv(std::cout, fields, args.min_sigma);
@@ -140,6 +158,13 @@ int run_fields(const FieldsArgs &args)
                    {"outer_radius_m", cell.outer_radius_m},
                    {"nominal_filling_height_m", cell.nominal_filling_height_m}};
     }
+    if (base)
+      j["base"] = {{"height_m", base->height_m},
+                   {"spread_m", base->spread_m},
+                   {"grains", base->grains},
+                   {"touch_gap_m", base->touch_gap_m},
+                   {"what", "top of the glued bottom layer (mean z + radius)"},
+                   {"step", base->step}};
     out << j.dump(2) << '\n';
   }
 
@@ -152,10 +177,18 @@ int run_fields(const FieldsArgs &args)
     fmt::print(report,
                "skipping the first {} rad of rotation (blocks starting before t = {:.4g} s)\n",
                skip_angle, options.skip_time_s);
+  if (args.until_angle_rad > 0.0)
+    fmt::print(report, "up to {} rad of rotation (blocks ending by t = {:.4g} s)\n",
+               args.until_angle_rad, options.until_time_s);
   if (fields.dropped_block)
     fmt::print(stderr, "sbtool fields: warning: {}:{}: {}; block dropped\n", fields.source,
                fields.dropped_block->line, fields.dropped_block->reason);
   fmt::print(report, "{}", splitbottom::axisymmetric_fields_summary(fields));
+  if (base)
+    fmt::print(
+        report,
+        "base of the flow z0 = {:.6g} m (+- {:.2g} m over {} glued bottom grains, step {})\n",
+        base->height_m, base->spread_m, base->grains, base->step);
 
   if (fields.bins_kept() == 0) {
     fmt::print(stderr, "sbtool fields: no bin was occupied in {} or more blocks\n",

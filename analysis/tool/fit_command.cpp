@@ -58,6 +58,30 @@ double split_radius(const FitArgs &args)
   return j["cell"]["split_radius_m"].get<double>();
 }
 
+// The base of the flow: --base as a height, the floor, or the glued bottom layer of fields.json.
+std::pair<double, std::string> base_height(const FitArgs &args)
+{
+  const std::string &base = args.base.empty() ? "auto" : args.base;
+  if (base == "floor" || (args.base.empty() && args.fields_json.empty())) return {0.0, "the floor"};
+  if (base != "auto") return {std::stod(base), "--base"}; // validated as a number >= 0
+  if (args.fields_json.empty())
+    throw std::runtime_error("--base auto needs --fields FIELDS.json (from `sbtool fields --run`)");
+  std::ifstream in(args.fields_json);
+  if (!in) throw std::runtime_error(fmt::format("{}: cannot open", args.fields_json));
+  const auto j = nlohmann::json::parse(in, nullptr, false);
+  const bool has_base = !j.is_discarded() && j.contains("base") && j["base"].contains("height_m") &&
+                        j["base"]["height_m"].is_number();
+  if (!has_base && args.base.empty())
+    return {0.0, fmt::format("the floor: {} has no glued bottom layer", args.fields_json)};
+  if (!has_base)
+    throw std::runtime_error(fmt::format("{}: no base.height_m for --base auto (written by "
+                                         "`sbtool fields --run` for a run with particle "
+                                         "snapshots); --base floor measures z from the floor",
+                                         args.fields_json));
+  return {j["base"]["height_m"].get<double>(),
+          fmt::format("the top of the glued bottom layer, from {}", args.fields_json)};
+}
+
 } // namespace
 
 CLI::App *add_fit_command(CLI::App &app, FitArgs &args)
@@ -83,6 +107,16 @@ CLI::App *add_fit_command(CLI::App &app, FitArgs &args)
   cmd->add_option("--Rs", args.Rs, "Split radius [m], or 'auto' for the run's (needs --fields)")
       ->required()
       ->check(height_value);
+  cmd->add_option("--base", args.base,
+                  "Base z0 of the flow, where z/H starts: 'auto' (the top of the glued bottom "
+                  "layer, from --fields; the default with --fields), 'floor' (the default "
+                  "without) or a height [m]")
+      ->check(CLI::Validator(
+          [](std::string &text) -> std::string {
+            if (text == "auto" || text == "floor") return {};
+            return CLI::NonNegativeNumber(text);
+          },
+          "auto|floor|HEIGHT"));
   cmd->add_option("--zmin", args.zmin_over_H, "Lowest z/H fitted")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 1.0));
@@ -112,6 +146,8 @@ int run_fit(const FitArgs &args)
   splitbottom::BandAnalysisOptions options;
   options.H_m = H_m;
   options.Rs_m = split_radius(args);
+  const auto [z0, base_source] = base_height(args);
+  options.base_height_m = z0;
   options.zmin_over_H = args.zmin_over_H;
   options.zmax_over_H = args.zmax_over_H;
   options.bootstrap_resamples = args.bootstrap;
@@ -124,6 +160,7 @@ int run_fit(const FitArgs &args)
   fmt::print("profile: {} ({} samples)\n", args.profile, profile.size());
   if (args.H == "auto") fmt::print("H = {} m (from {})\n", H_m, args.fields_json);
   if (args.Rs == "auto") fmt::print("Rs = {} m (from {})\n", options.Rs_m, args.fields_json);
+  fmt::print("base z0 = {} m ({})\n", z0, base_source);
   fmt::print("{}", splitbottom::band_analysis_summary(analysis));
 
   if (!args.csv_out.empty()) {

@@ -97,8 +97,10 @@ int run_forces(const ForcesArgs &args)
   const auto n = args.snapshots.layers;
   for (std::size_t i = 0; i < n; ++i) {
     splitbottom::ContactRegion region;
-    region.z_min_m = band.H_m * static_cast<double>(i) / static_cast<double>(n);
-    region.z_max_m = band.H_m * static_cast<double>(i + 1) / static_cast<double>(n);
+    // layers of the flow, from its base z0 to the surface
+    const double z0 = band.base_height_m, depth = band.H_m - band.base_height_m;
+    region.z_min_m = z0 + depth * static_cast<double>(i) / static_cast<double>(n);
+    region.z_max_m = z0 + depth * static_cast<double>(i + 1) / static_cast<double>(n);
     region.r_min_m = run.info.cell.inner_radius_m;
     region.r_max_m = run.info.cell.outer_radius_m;
     region.side = side;
@@ -106,10 +108,10 @@ int run_forces(const ForcesArgs &args)
     regions.push_back(splitbottom::force_statistics(run.set, region, options, &gradient));
   }
 
-  fmt::print("run: {} ({}), kc = {} N/m; band H = {} m, Rs = {} m, beta = {:.4g}, Wtop = {:.4g} "
-             "m, gamma = {:.4g}; contacts {} the band; eigen-directions from {}\n",
-             args.snapshots.run, run.steps, run.law.kc_N_per_m, band.H_m, band.Rs_m, band.beta,
-             band.Wtop_m, band.gamma, args.select,
+  fmt::print("run: {} ({}), kc = {} N/m; band H = {} m, z0 = {} m, Rs = {} m, beta = {:.4g}, "
+             "Wtop = {:.4g} m, gamma = {:.4g}; contacts {} the band; eigen-directions from {}\n",
+             args.snapshots.run, run.steps, run.law.kc_N_per_m, band.H_m, band.base_height_m,
+             band.Rs_m, band.beta, band.Wtop_m, band.gamma, args.select,
              args.directions_from.empty() ? std::string("the fitted laws")
                                           : "the gradient of " + args.directions_from);
   fmt::print("{}", splitbottom::force_statistics_summary(regions));

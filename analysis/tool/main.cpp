@@ -30,6 +30,7 @@ int main(int argc, char **argv)
   sbtool::StressArgs stress_args;
   sbtool::ContactsArgs contacts_args;
   sbtool::SnapshotPlotArgs snapshot_args;
+  sbtool::WindowsArgs windows_args;
   auto *convert = sbtool::add_convert_command(app, convert_args);
   auto *fields = sbtool::add_fields_command(app, fields_args);
   auto *fit = sbtool::add_fit_command(app, fit_args);
@@ -42,6 +43,7 @@ int main(int argc, char **argv)
   auto *stress = sbtool::add_stress_command(app, stress_args);
   auto *contacts = sbtool::add_contacts_command(app, contacts_args);
   auto *snapshot = sbtool::add_snapshot_command(app, snapshot_args);
+  auto *windows = sbtool::add_windows_command(app, windows_args);
 
   try {
     app.parse(argc, argv);
@@ -64,6 +66,7 @@ int main(int argc, char **argv)
     if (*stress) return sbtool::run_stress(stress_args);
     if (*contacts) return sbtool::run_contacts(contacts_args);
     if (*snapshot) return sbtool::run_snapshot(snapshot_args);
+    if (*windows) return sbtool::run_windows(windows_args);
   } catch (const std::exception &e) {
     fmt::print(stderr, "sbtool: error: {}\n", e.what());
     return sbtool::exit_usage;

@@ -24,9 +24,11 @@ std::string write_band_plot(const PlotArgs &args, const splitbottom::Profile &pr
   splitbottom::BandAnalysisOptions options;
   options.H_m = args.H_m;
   options.Rs_m = args.Rs_m;
+  options.base_height_m = args.base_height_m;
   options.zmin_over_H = args.zmin_over_H;
   options.zmax_over_H = args.zmax_over_H;
   const auto a = splitbottom::analyse_band(profile, options);
+  const double D = a.depth_m(); // the laws see z - z0 over the depth H - z0
   fit_ok = a.ok();
   if (a.rows_ok() == 0)
     throw std::runtime_error(
@@ -39,7 +41,7 @@ std::string write_band_plot(const PlotArgs &args, const splitbottom::Profile &pr
     out << "# z/H  Rc[mm]  Rc_err[mm]  W[mm]  W_err[mm]\n";
     for (const auto &row : a.rows) {
       if (!row.erf.ok()) continue;
-      out << fmt::format("{} {} {} {} {}\n", row.z_m / a.H_m, 1e3 * row.erf.value("Rc"),
+      out << fmt::format("{} {} {} {} {}\n", a.z_over_H(row.z_m), 1e3 * row.erf.value("Rc"),
                          1e3 * row.erf.error("Rc"), 1e3 * row.erf.value("W"),
                          1e3 * row.erf.error("W"));
     }
@@ -55,9 +57,9 @@ std::string write_band_plot(const PlotArgs &args, const splitbottom::Profile &pr
     const fs::path curve = dir / "unger.dat";
     auto out = open_file(curve);
     for (int k = 0; k <= 200; ++k) {
-      const double z = k * a.H_m / 200.0;
-      if (const auto Rc = splitbottom::unger_band_centre(z, beta, a.H_m, a.Rs_m))
-        out << fmt::format("{} {}\n", z / a.H_m, 1e3 * *Rc);
+      const double z = k * D / 200.0;
+      if (const auto Rc = splitbottom::unger_band_centre(z, beta, D, a.Rs_m))
+        out << fmt::format("{} {}\n", z / D, 1e3 * *Rc);
     }
     rc_plot += fmt::format(", {} using 1:2 with lines lw 2 title 'Unger, {{/Symbol b}} = {:.3f} "
                            "± {:.3f}'",
@@ -68,9 +70,8 @@ std::string write_band_plot(const PlotArgs &args, const splitbottom::Profile &pr
     const fs::path curve = dir / "ries.dat";
     auto out = open_file(curve);
     for (int k = 1; k <= 200; ++k) {
-      const double z = k * a.H_m / 200.0;
-      out << fmt::format("{} {}\n", z / a.H_m,
-                         1e3 * splitbottom::ries_width(z, Wtop, gamma, a.H_m));
+      const double z = k * D / 200.0;
+      out << fmt::format("{} {}\n", z / D, 1e3 * splitbottom::ries_width(z, Wtop, gamma, D));
     }
     w_plot += fmt::format(", {} using 1:2 with lines lw 2 title 'Ries, W_{{top}} = {:.2f} mm, "
                           "{{/Symbol g}} = {:.3f} ± {:.3f}'",
@@ -129,6 +130,10 @@ CLI::App *add_plot_command(CLI::App &app, PlotArgs &args)
       ->check(CLI::PositiveNumber);
   cmd->add_option("--Rs", args.Rs_m, "Split radius [m] (required for bands)")
       ->check(CLI::PositiveNumber);
+  cmd->add_option("--base", args.base_height_m,
+                  "Base z0 of the flow [m] (as `fit --base`; z/H is (z - z0) / (H - z0))")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   cmd->add_option("--zmin", args.zmin_over_H, "Lowest z/H fitted")->capture_default_str();
   cmd->add_option("--zmax", args.zmax_over_H, "Highest z/H fitted")->capture_default_str();
   cmd->add_option("--gnuplot", args.gnuplot, "gnuplot executable")->capture_default_str();

@@ -26,6 +26,11 @@ struct LoadedRun {
   std::string steps;                              // the steps used, for the summary
 };
 
+// The contact law: the run's parameters.txt with the flags given as overrides (each reported);
+// without parameters.txt, --k1, --kp and --phi-f are required (std::runtime_error otherwise).
+splitbottom::LudingParameters law_of_run(const splitbottom::RunInfo &info,
+                                         const SnapshotArgs &args);
+
 // Throws std::runtime_error (exit 2) for a folder without dumps or run information, a step with
 // no contact or particle dump, or malformed dumps.
 LoadedRun load_run(const SnapshotArgs &args);

@@ -28,7 +28,8 @@ std::string top_profile_panel(const std::vector<splitbottom::SweepRow> &rows, co
     auto out = open_file(points);
     for (const auto &r : rows) {
       if (!r.A1 || !r.A2 || !r.Rc_top_m || !r.W_top_m || !(r.mean_diameter_m > 0.0)) continue;
-      const double d = r.mean_diameter_m, z = r.top_z_over_H * r.H_m;
+      const double d = r.mean_diameter_m,
+                   z = r.base_height_m + r.top_z_over_H * (r.H_m - r.base_height_m);
       const fs::path csv = fs::path(r.source) / "profile.csv";
       if (fs::exists(csv)) {
         const auto profile = splitbottom::read_profile_csv(csv);

@@ -3,6 +3,7 @@ find_package(nlohmann_json 3 CONFIG REQUIRED)
 add_executable(splitbottom_analysis_tests
   axisymmetric_fields_test.cpp
   band_analysis_test.cpp
+  base_height_test.cpp
   block_bootstrap_test.cpp
   bond_number_test.cpp
   chunk_io_test.cpp

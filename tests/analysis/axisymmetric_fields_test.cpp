@@ -186,6 +186,34 @@ TEST(AxisymmetricFields, StartUpTransientIsSkipped)
   EXPECT_THROW(average_fields(file, o), std::runtime_error); // nothing left
 }
 
+TEST(AxisymmetricFields, AWindowEndsWhereAsked)
+{
+  const auto g = grid();
+  // Blocks 0-2 (steps 1000-3000) spin at 0.5 rot, blocks 3-5 at 2: a window sees only its own.
+  const auto text = test::chunk_file_text(g, 6, kStep, kStep, [&](int k, std::size_t ir, auto) {
+    return moving(1.0, g.r_m[ir], k < 3 ? 0.5 : 2.0);
+  });
+  const auto file = parse(text);
+  auto o = options();
+  o.timestep_s = 1e-4;
+  o.until_time_s = 0.3; // block 2 ends at step 3000 = 0.3 s
+  auto f = average_fields(file, o);
+  EXPECT_EQ(f.blocks_used, 3u);
+  EXPECT_EQ(f.last_timestep, 3000);
+  EXPECT_NEAR(f.bins[0].omega, 0.5, 1e-13);
+  o.skip_time_s = 0.3; // the second window: blocks 3-5
+  o.until_time_s = 0.6;
+  f = average_fields(file, o);
+  EXPECT_EQ(f.blocks_used, 3u);
+  EXPECT_EQ(f.first_timestep, 4000);
+  EXPECT_NEAR(f.bins[0].omega, 2.0, 1e-13);
+  o.until_time_s = 0.3; // ends where it starts
+  EXPECT_THROW(average_fields(file, o), std::invalid_argument);
+  o.skip_time_s = 0.0;
+  o.timestep_s = 0.0; // an end by time needs the time step
+  EXPECT_THROW(average_fields(file, o), std::invalid_argument);
+}
+
 TEST(AxisymmetricFields, FillingHeightFromTheDensityProfile)
 {
   const auto g = grid();

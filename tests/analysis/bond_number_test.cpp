@@ -19,7 +19,7 @@ const double kPi = std::acos(-1.0);
 
 TEST(ContactLaw, PulloffForceAtAndBelowThePlasticLimit)
 {
-  LudingParameters law; // k1 = 100, kp = 110, phi_f = 0.05
+  LudingParameters law{100.0, 110.0, 0.0, 0.05};
   law.kc_N_per_m = 50.0;
   const double a12 = reduced_radius_m(1e-3, 1e-3);
   EXPECT_DOUBLE_EQ(a12, 1e-3);
@@ -59,7 +59,7 @@ ContactSet bottom_set()
 TEST(GlobalBondNumber, HandComputedFromTheBottomLayer)
 {
   GlobalBondOptions options;
-  options.law.kc_N_per_m = 50.0;
+  options.law = {100.0, 110.0, 50.0, 0.05};
   const auto bo = global_bond_number(bottom_set(), options);
   ASSERT_TRUE(bo.ok()) << bo.reason;
   EXPECT_NEAR(bo.mean_radius_m, 1e-3, 1e-15);
@@ -86,18 +86,20 @@ TEST(GlobalBondNumber, FailuresCarryAReason)
 {
   auto set = bottom_set();
   set.contacts.erase(set.contacts.begin(), set.contacts.begin() + 4); // only high contacts left
-  auto bo = global_bond_number(set, {});
+  GlobalBondOptions options;
+  options.law = {100.0, 110.0, 50.0, 0.05};
+  auto bo = global_bond_number(set, options);
   EXPECT_EQ(bo.status, MeasureStatus::no_contacts);
   EXPECT_NE(bo.reason.find("no contact within 2 diameters"), std::string::npos) << bo.reason;
   EXPECT_EQ(bo.bond_number, 0.0);
 
-  bo = global_bond_number(ContactSet{}, {});
+  bo = global_bond_number(ContactSet{}, options);
   EXPECT_EQ(bo.status, MeasureStatus::no_contacts);
   EXPECT_FALSE(bo.reason.empty());
 
   set = bottom_set();
   for (auto &c : set.contacts) c.normal_force_N = -c.normal_force_N;
-  bo = global_bond_number(set, {});
+  bo = global_bond_number(set, options);
   EXPECT_EQ(bo.status, MeasureStatus::non_positive_mean_force);
   EXPECT_FALSE(bo.reason.empty());
 }
@@ -105,7 +107,7 @@ TEST(GlobalBondNumber, FailuresCarryAReason)
 TEST(GlobalBondNumber, SnapshotsPooledWithTheirSpread)
 {
   GlobalBondOptions options;
-  options.law.kc_N_per_m = 50.0;
+  options.law = {100.0, 110.0, 50.0, 0.05};
   // the second snapshot's forces are twice the first's: <f> 1.5 and 3 mN
   auto twice = bottom_set();
   for (auto &c : twice.contacts) c.normal_force_N *= 2.0;
@@ -156,7 +158,7 @@ TEST(LocalBondNumber, SimulationBasedAndAnalyticalByHand)
 {
   const auto c = local_case();
   LocalBondOptions options;
-  options.law.kc_N_per_m = 50.0;
+  options.law = {100.0, 110.0, 50.0, 0.05};
   options.p_max_Pa = 0.5;
   const auto bo = local_bond_number(c.set, c.region, options);
   ASSERT_TRUE(bo.ok()) << bo.reason;
@@ -182,7 +184,7 @@ TEST(LocalBondNumber, DefaultMaximumPressureFromShaebaniArea)
 {
   const auto c = local_case();
   LocalBondOptions options;
-  options.law.kc_N_per_m = 50.0;
+  options.law = {100.0, 110.0, 50.0, 0.05};
   const auto bo = local_bond_number(c.set, c.region, options);
   ASSERT_TRUE(bo.ok()) << bo.reason;
   // A = 4 pi <a^2> / (phi C g2): phi = 2 * 4/3 pi (1 mm)^3 / V, C = 2, g2 = (2 mm / 2) / 1 mm = 1
@@ -200,7 +202,9 @@ TEST(LocalBondNumber, EmptyRegionIsNoContacts)
   auto c = local_case();
   c.region.z_min_m = 0.5;
   c.region.z_max_m = 0.6;
-  const auto bo = local_bond_number(c.set, c.region, {});
+  LocalBondOptions options;
+  options.law = {100.0, 110.0, 50.0, 0.05};
+  const auto bo = local_bond_number(c.set, c.region, options);
   EXPECT_EQ(bo.status, MeasureStatus::no_contacts);
   EXPECT_FALSE(bo.reason.empty());
   EXPECT_EQ(bo.simulation_bond_number, 0.0);

@@ -109,9 +109,32 @@ inline std::string shear_line(double kc, double rot, double dt, std::int64_t ste
          std::to_string(steps) + " steps for " + angle + " rad, I ~ 0.024554271626889400543\n";
 }
 
-// A run folder: scene.env, screen.txt with the SHEAR line, and particle and contact dumps at the
-// given steps (n_atoms grains, n_pairs pairs each). rot = 0.5 rad/s, dt = 1e-4 s, 6000 steps for
-// 0.3 rad, scale 0.25, kc 5.
+// parameters.txt as in.shear writes it, for a run of `steps` steps at rot [rad/s] and dt [s]
+// with the law k1 = 100, kp, kc, phi_f = 0.05 (viscous tangential force, luding/fn).
+inline std::string run_parameters_text(double kc, double rot, double dt, std::int64_t steps,
+                                       double kp = 110.0, double scale = 0.25)
+{
+  const auto f = [](double x) { return full_precision(x); };
+  return "# in.shear: the parameter set of this run\nlaw.normal_model=luding/fn\n"
+         "law.tangential=viscous\nlaw.k1_N_per_m=100\nlaw.kp_N_per_m=" +
+         f(kp) + "\nlaw.kc_N_per_m=" + f(kc) +
+         "\nlaw.phi_f=0.05\nlaw.mu=0.01\nlaw.gamma_n_kg_per_s=0.002\n"
+         "law.gamma_t_kg_per_s=0.0005\nlaw.kt_N_per_m=none\ngrains.density_kg_per_m3=2000\n"
+         "grains.mean_radius_m=0.0011\ngrains.min_radius_m=0.000733333333333333\n"
+         "grains.max_radius_m=0.00146666666666667\ngrains.mobile=1439\ngrains.static=296\n"
+         "grains.rotating=395\ngrains.seed=4711\ncell.scale=" +
+         f(scale) + "\ncell.inner_radius_m=" + f(scale * 0.0147) +
+         "\ncell.split_radius_m=" + f(scale * 0.085) + "\ncell.outer_radius_m=" + f(scale * 0.11) +
+         "\ncell.nominal_filling_height_m=" + f(scale * 0.0365) +
+         "\ncell.gravity_m_per_s2=9.81\ndrive.rotation_rate_rad_per_s=" + f(rot) +
+         "\ndrive.speedup=4\ndrive.angle_rad=" + f(rot * dt * static_cast<double>(steps)) +
+         "\ndrive.steps=" + std::to_string(steps) + "\ntime.timestep_s=" + f(dt) +
+         "\ntime.collision_time_s=" + f(25 * dt) + "\ntime.stiffest_N_per_m=110\n";
+}
+
+// A run folder: scene.env, screen.txt with the SHEAR line, parameters.txt, and particle and contact
+// dumps at the given steps (n_atoms grains, n_pairs pairs each). rot = 0.5 rad/s, dt = 1e-4 s, 6000
+// steps for 0.3 rad, scale 0.25, kc 5.
 inline void write_run_folder(const std::filesystem::path &dir,
                              const std::vector<std::int64_t> &steps, int n_atoms, int n_pairs)
 {
@@ -123,6 +146,7 @@ inline void write_run_folder(const std::filesystem::path &dir,
   write_text(dir / "screen.txt", "LAMMPS (4 Feb 2025)\n  2130 atoms\n" +
                                      shear_line(5, 0.5, 1e-4, 6000, "0.3") +
                                      "GRAINS: mobile 1439, static 296, rotating 395\n");
+  write_text(dir / "parameters.txt", run_parameters_text(5, 0.5, 1e-4, 6000));
   for (const auto step : steps) {
     write_text(dir / ("particles." + std::to_string(step) + ".dump"),
                particle_dump_text(step, n_atoms));

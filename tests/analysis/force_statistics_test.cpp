@@ -350,7 +350,9 @@ TEST(ForceStatistics, MeansFractionsAndOverlapByHand)
                   make_contact({0.05, 0, 0.01}, {0, 0, 1}, -1e-3, 1e-3, 1.1e-4),
                   make_contact({0.05, 0, 0.01}, {0, 0, 1}, 0.0, 1e-3, 2.2e-4)};
   const ContactRegion region{0.0, 0.02, 0.0147, 0.11};
-  const auto st = force_statistics(set, region);
+  ForceStatisticsOptions options;
+  options.law = {100.0, 110.0, 0.0, 0.05};
+  const auto st = force_statistics(set, region, options);
   ASSERT_TRUE(st.ok()) << st.reason;
   EXPECT_EQ(st.n_contacts, 4u);
   EXPECT_NEAR(st.mean_force_N, 5e-3 / 4, 1e-15);
@@ -368,7 +370,9 @@ TEST(ForceStatistics, MeansFractionsAndOverlapByHand)
 TEST(ForceStatistics, NoContactsInTheRegion)
 {
   const ContactRegion region{0.0, 0.02, 0.0147, 0.11};
-  const auto st = force_statistics(ContactSet{{}, 1, {}, {}}, region);
+  ForceStatisticsOptions options;
+  options.law = {100.0, 110.0, 0.0, 0.05};
+  const auto st = force_statistics(ContactSet{{}, 1, {}, {}}, region, options);
   EXPECT_EQ(st.status, MeasureStatus::no_contacts);
   EXPECT_FALSE(st.reason.empty());
   EXPECT_FALSE(st.tail.ok());

@@ -87,7 +87,7 @@ TEST_F(SbtoolCli, TableCollectsFittedRuns)
   ASSERT_EQ(r.exit_code, 0) << r.output;
   std::ifstream in(path("table.md"));
   const std::string md((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const auto row0 = md.find("| 0 | 0 ± 0.1 |"), row100 = md.find("| 100 | 2.5 ± 0.1 |");
+  const auto row0 = md.find("| 0 | - | 0 ± 0.1 |"), row100 = md.find("| 100 | - | 2.5 ± 0.1 |");
   ASSERT_NE(row0, std::string::npos) << md;
   ASSERT_NE(row100, std::string::npos) << md;
   EXPECT_LT(row0, row100);

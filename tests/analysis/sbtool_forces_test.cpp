@@ -32,6 +32,8 @@ void write_block_run(const fs::path &dir, double x0, double z0 = kA, int n = 5)
                                                    "angle=0.3\n");
   splitbottom::test::write_text(dir / "screen.txt",
                                 splitbottom::test::shear_line(50, 0.5, 1e-4, 6000, "0.3"));
+  splitbottom::test::write_text(
+      dir / "parameters.txt", splitbottom::test::run_parameters_text(50, 0.5, 1e-4, 6000, 110, 1));
   const double s = 2 * kA - kDelta;
   auto id = [n](int i, int j, int l) { return 1 + i + n * (j + n * l); };
   std::string particles = splitbottom::test::dump_header(
@@ -86,6 +88,40 @@ TEST_F(SbtoolCli, BondPrintsTheGlobalBondNumber)
   const auto j = nlohmann::json::parse(std::ifstream(path("bo.json")));
   EXPECT_NEAR(j["global"]["bond_number"].get<double>(), bo, 1e-9);
   EXPECT_EQ(j["local"].size(), 5u);
+}
+
+TEST_F(SbtoolCli, BondTakesTheLawFromTheRun)
+{
+  // kp = 500 in parameters.txt: delta* = 500/400 * 0.05 * 1 mm, f_m = -50 * 400/550 delta*
+  const auto dir = dir_ / "kc50";
+  write_block_run(dir, 0.05);
+  splitbottom::test::write_text(
+      dir / "parameters.txt", splitbottom::test::run_parameters_text(50, 0.5, 1e-4, 6000, 500, 1));
+  auto r = run("bond --run '" + dir.string() + "' --json '" + path("bo.json") + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_CONTAINS(r.output, "kp = 500 N/m");
+  EXPECT_NEAR(
+      nlohmann::json::parse(std::ifstream(path("bo.json")))["global"]["bond_number"].get<double>(),
+      50.0 * 400.0 / 550.0 * 1.25 * 0.05e-3 / kForce, 1e-9);
+  // a flag overrides the run's value and says so
+  r = run("bond --run '" + dir.string() + "' --kp 110");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_CONTAINS(r.output, "override: kp = 110 instead of the run's 500");
+  EXPECT_CONTAINS(r.output, "global Bond number Bo = 1.719");
+  // without parameters.txt the law must be given in full: no default kp
+  fs::remove(dir / "parameters.txt");
+  r = run("bond --run '" + dir.string() + "' --kp 110");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_CONTAINS(r.output, "no parameters.txt");
+  r = run("bond --run '" + dir.string() + "' --k1 100 --kp 110 --phi-f 0.05");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_CONTAINS(r.output, "global Bond number Bo = 1.719");
+  // a parameters.txt of another run (its kc contradicts the SHEAR line) is refused
+  splitbottom::test::write_text(
+      dir / "parameters.txt", splitbottom::test::run_parameters_text(10, 0.5, 1e-4, 6000, 500, 1));
+  r = run("bond --run '" + dir.string() + "'");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_CONTAINS(r.output, "law.kc_N_per_m = 10 contradicts");
 }
 
 TEST_F(SbtoolCli, BondSkipsEarlySnapshots)

@@ -2,12 +2,14 @@
 
 #include "splitbottom/sweep_table.hpp"
 
+#include "dump_file_support.hpp"
 #include "test_expectations.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <fstream>
+#include <iterator>
 #include <stdexcept>
 #include <string>
 
@@ -64,12 +66,28 @@ TEST_F(SweepFolder, ReadsTheTableIRow)
   EXPECT_DOUBLE_EQ(row.rows.front().z_over_H, 0.5); // sorted bottom to top
 
   const auto md = sweep_table_markdown({row});
-  EXPECT_CONTAINS(md, "| 50 | 1.2 ± 0.05 | 0.51 ± 0.002 | 0.49 ± 0.003 | 0.0185 | 2.5 ± 0.1 | "
-                      "0.1-0.9 | 0.0078 ± 0.0001 | 0.6 ± 0.05 |");
+  EXPECT_CONTAINS(md, "| 50 | - | 1.2 ± 0.05 | 0.51 ± 0.002 | 0.49 ± 0.003 | 0.0185 | 0.00000 | "
+                      "2.5 ± 0.1 | 0.1-0.9 | 0.0078 ± 0.0001 | 0.6 ± 0.05 |");
   // (Rs - Rc)/d = (0.0425 - 0.0395)/0.0025 = 1.2, W/d = 0.0077/0.0025 = 3.08
   EXPECT_CONTAINS(md, "| 1.2 ± 0.04 | 3.08 ± 0.08 | 200 |");
   const auto csv = sweep_table_csv({row});
   EXPECT_CONTAINS(csv, "\n50,1.2,0.05,0.51,0.002,0.49,0.003,0.0185,0.0425,0.0025,0.1,0.9,2.5,0.1,");
+}
+
+TEST_F(SweepFolder, RowsNameTheirParameterSetAndBase)
+{
+  write_ok_run();
+  std::ifstream in(dir_ / "fit.json");
+  std::string fit((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  fit.insert(1, R"("base_height_m": 0.0022, )");
+  write("fit.json", fit);
+  write("parameters.txt", test::run_parameters_text(50, 0.5, 1e-4, 6000, 500, 0.5));
+  const auto row = read_sweep_row(dir_);
+  EXPECT_EQ(row.parameters, "kp500 viscous luding/fn");
+  EXPECT_DOUBLE_EQ(row.base_height_m, 0.0022);
+  EXPECT_CONTAINS(sweep_table_markdown({row}), "| 50 | kp500 viscous luding/fn | 1.2 ± 0.05 |");
+  EXPECT_CONTAINS(sweep_table_markdown({row}), "| 0.0185 | 0.00220 | 2.5 ± 0.1 |");
+  EXPECT_CONTAINS(sweep_table_csv({row}), ",0.0022,kp500 viscous luding/fn\n");
 }
 
 TEST_F(SweepFolder, FailedFitsGiveTheirStatusNotNumbers)
@@ -83,7 +101,8 @@ TEST_F(SweepFolder, FailedFitsGiveTheirStatusNotNumbers)
   EXPECT_FALSE(row.beta || row.gamma || row.A1 || row.bond_number);
   EXPECT_EQ(row.unger_status, "too_few_points");
   const auto md = sweep_table_markdown({row});
-  EXPECT_CONTAINS(md, "| 50 | no_contacts | — | — | 0.0185 | too_few_points | 0.1-0.6 |");
+  EXPECT_CONTAINS(md,
+                  "| 50 | - | no_contacts | — | — | 0.0185 | 0.00000 | too_few_points | 0.1-0.6 |");
   EXPECT_EQ(md.find("nan"), std::string::npos) << md;
   EXPECT_CONTAINS(sweep_table_csv({row}), "\n50,,,,,,,0.0185,");
 }

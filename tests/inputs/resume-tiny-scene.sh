@@ -23,9 +23,19 @@ grep -q 'speedup = -2 must be > 0' "$work/bad.txt" || fail "speedup = -2 not nam
 status=0
 "$run_scene" --scene tiny --var normal_model=hooke --out "$work/bad" >"$work/bad.txt" 2>&1 || status=$?
 [[ $status -eq 2 ]] || fail "normal_model = hooke: exit $status, not 2"
-grep -q "normal_model = 'hooke' must be luding or luding/fn" "$work/bad.txt" ||
+grep -q "normal_model = hooke must be luding or luding/fn" "$work/bad.txt" ||
   fail "normal_model = hooke not named: $(cat "$work/bad.txt")"
 [[ ! -e $work/bad ]] || fail "normal_model = hooke: something was written"
+status=0
+"$run_scene" --scene tiny --var tangential=sticky --out "$work/bad" >"$work/bad.txt" 2>&1 || status=$?
+[[ $status -eq 2 ]] || fail "tangential = sticky: exit $status, not 2"
+grep -q "tangential = sticky must be viscous or spring" "$work/bad.txt" ||
+  fail "tangential = sticky not named: $(cat "$work/bad.txt")"
+status=0
+"$run_scene" --scene tiny --preset rough --out "$work/bad" >"$work/bad.txt" 2>&1 || status=$?
+[[ $status -eq 2 ]] && grep -q "unknown --preset 'rough'" "$work/bad.txt" ||
+  fail "--preset rough: exit $status, $(cat "$work/bad.txt")"
+[[ ! -e $work/bad ]] || fail "a bad tangential model or preset: something was written"
 
 # --packing shears a given packing: a missing one is named and nothing is written; a knob that
 # would make a new fill (mu) reaches the shear, while the fill is not made again; so does the
@@ -42,10 +52,17 @@ given=$(ls "$packings"/*.restart | head -n 1)
 grep -q "filling" "$work/pk.txt" && fail "--packing: run-scene filled the cell"
 grep -qx "packing=$given" "$work/pk/tiny/kc0/scene.env" || fail "scene.env does not name the given packing"
 grep -qx "mu=0.02" "$work/pk/tiny/kc0/scene.env" || fail "scene.env does not record mu = 0.02"
-grep -q "^pair_coeff .*linear_history [0-9.e+-]* [0-9.e+-]* 0.02$" "$work/pk/tiny/kc0/log.0.lammps" ||
-  fail "the shear did not use mu = 0.02"
+grep -q "^pair_coeff .*linear_nohistory [0-9.e+-]* 0.02$" "$work/pk/tiny/kc0/log.0.lammps" ||
+  fail "the shear did not use a viscous tangential force with mu = 0.02"
 grep -q "^pair_coeff * \* \* luding/fn " "$work/pk/tiny/kc0/log.0.lammps" || fail "the shear did not use luding/fn"
 grep -qx "normal_model=luding/fn" "$work/pk/tiny/kc0/scene.env" || fail "scene.env does not record luding/fn"
+# the run's parameter file says what ran
+params=$work/pk/tiny/kc0/parameters.txt
+for line in law.normal_model=luding/fn law.tangential=viscous law.mu=0.02 law.kp_N_per_m=500 \
+  law.kt_N_per_m=none; do
+  grep -qx "$line" "$params" || fail "parameters.txt has no line $line: $(cat "$params")"
+done
+grep -q '^grains.mobile=[1-9][0-9]*$' "$params" || fail "parameters.txt: no mobile grain count"
 
 "$run_scene" "${knobs[@]}" --out "$work/one" >"$work/one.txt" 2>&1 || { cat "$work/one.txt"; fail "reference run"; }
 status=0

@@ -44,7 +44,7 @@ variable d atom 0.0016+0.0005*((id*0.6180339887)-floor(id*0.6180339887))
 set type 1 diameter v_d
 set type 1 density 2000
 pair_style granular ${cut}
-pair_coeff * * luding 100 0.002 200 50 0.05 damping velocity tangential linear_history 28.57 0.25 0.3
+pair_coeff * * luding 100 0.002 200 50 0.05 damping velocity tangential ${tangential}
 timestep 2e-5
 )deck" + model + R"deck(
 run 3000
@@ -66,10 +66,14 @@ run )deck" +
          std::to_string(steps) + "\n";
 }
 
-std::string vars(const std::string &newton, const std::string &cut)
+const std::string spring = "linear_history 28.57 0.25 0.3";
+const std::string viscous = "linear_nohistory 0.25 0.3";
+
+std::string vars(const std::string &newton, const std::string &cut,
+                 const std::string &tangential = spring)
 {
   return "-var plugin " SPLITBOTTOM_PLUGIN_PATH " -var newton " + newton + " -var cut '" + cut +
-         "'";
+         "' -var tangential '" + tangential + "'";
 }
 
 // largest difference between two dumps, relative to the largest value of each column group
@@ -96,20 +100,26 @@ class History : public ::testing::Test {
       ASSERT_EQ(run.exit_code, 0) << run.output;
       packing(cut) = run.dir / "packing.restart";
     }
+    // the tangential model sets the history layout, so the viscous one has its own packing
+    auto run = run_lmp("packing-viscous", make_packing, 1, "", vars("on", "", viscous));
+    ASSERT_EQ(run.exit_code, 0) << run.output;
+    packing("", viscous) = run.dir / "packing.restart";
   }
 
-  static std::filesystem::path &packing(const std::string &cut)
+  static std::filesystem::path &packing(const std::string &cut,
+                                        const std::string &tangential = spring)
   {
-    static std::filesystem::path auto_cut, global_cut;
+    static std::filesystem::path auto_cut, global_cut, auto_cut_viscous;
+    if (tangential == viscous) return auto_cut_viscous;
     return cut.empty() ? auto_cut : global_cut;
   }
 
   static LmpRun continued(const std::string &name, int nproc, const std::string &newton,
                           const std::string &cut = "", int steps = 200,
-                          const std::string &extra = "")
+                          const std::string &extra = "", const std::string &tangential = spring)
   {
-    auto run = run_lmp(name, continue_deck(packing(cut).string(), steps, extra), nproc, "",
-                       vars(newton, cut));
+    auto run = run_lmp(name, continue_deck(packing(cut, tangential).string(), steps, extra), nproc,
+                       "", vars(newton, cut, tangential));
     EXPECT_EQ(run.exit_code, 0) << run.output;
     return run;
   }
@@ -183,16 +193,10 @@ TEST_F(History, RestartContinuesLikeAnUninterruptedRun)
   }
 }
 
-TEST_F(History, FastKernelMatchesTheGenericPath)
+// the sheared packing with a smaller plastic limit (phi_f = 0.005), so that every branch of the
+// law is present, 200 steps each way, on the fast kernel and on pair granular's generic path
+void expect_fast_kernel_matches_generic_path(const LmpRun &fast, const LmpRun &generic)
 {
-  // the sheared packing with a smaller plastic limit (phi_f = 0.005), so that every branch of the
-  // law is present, 200 steps each way
-  const std::string plastic = "pair_coeff * * luding 100 0.002 200 50 0.005 damping velocity "
-                              "tangential linear_history 28.57 0.25 0.3\n";
-  auto fast = continued("fast", 1, "on", "", 200, plastic);
-  auto generic = continued("generic", 1, "on", "", 200, plastic + "pair_style granular fast no\n");
-  EXPECT_TRUE(fast.contains("specialised luding/velocity/linear_history kernel")) << fast.output;
-  EXPECT_FALSE(generic.contains("specialised")) << generic.output;
   const auto a = last_dump_frame(fast.dir / "forces.dump");
   const auto b = last_dump_frame(generic.dir / "forces.dump");
   ASSERT_GT(a.size(), 300u);
@@ -209,6 +213,22 @@ TEST_F(History, FastKernelMatchesTheGenericPath)
     EXPECT_GT(counts[branch], 0) << "no contact on branch " << branch << " in the compared state";
   EXPECT_LT(max_rel_diff(ca, cb, 0, 1), 1e-15) << "branches";
   EXPECT_LT(max_rel_diff(ca, cb, 1, 3), 1e-13) << "maximum overlaps, pull-off forces";
+}
+
+std::string plastic_coeffs(const std::string &tangential)
+{
+  return "pair_coeff * * luding 100 0.002 200 50 0.005 damping velocity tangential " + tangential +
+         "\n";
+}
+
+TEST_F(History, FastKernelMatchesTheGenericPath)
+{
+  const std::string plastic = plastic_coeffs(spring);
+  auto fast = continued("fast", 1, "on", "", 200, plastic);
+  auto generic = continued("generic", 1, "on", "", 200, plastic + "pair_style granular fast no\n");
+  EXPECT_TRUE(fast.contains("specialised luding/velocity/linear_history kernel")) << fast.output;
+  EXPECT_FALSE(generic.contains("specialised")) << generic.output;
+  expect_fast_kernel_matches_generic_path(fast, generic);
   // a run can switch paths: generic then fast equals generic then generic (same history layout)
   const std::string first =
       continue_deck(packing("").string(), 100, "pair_style granular fast no\n");
@@ -220,4 +240,22 @@ TEST_F(History, FastKernelMatchesTheGenericPath)
   const auto m = last_dump_frame(mixed.dir / "forces.dump");
   const auto g = last_dump_frame(plain.dir / "forces.dump");
   EXPECT_LT(max_rel_diff(m, g, 4, 7), 1e-13) << "forces after switching to the fast kernel";
+}
+
+TEST_F(History, ViscousTangentialFastKernelMatchesTheGenericPath)
+{
+  // linear_nohistory: a viscous tangential force capped at the Coulomb limit; mu |f_n| and
+  // mu |f_n + kc delta| (luding/fn and luding) both
+  for (const std::string model : {"luding", "luding/fn"}) {
+    std::string plastic = plastic_coeffs(viscous);
+    plastic.replace(plastic.find("luding"), 6, model);
+    const std::string tag = model == "luding" ? "" : "-fn";
+    auto fast = continued("fast-viscous" + tag, 1, "on", "", 200, plastic, viscous);
+    auto generic = continued("generic-viscous" + tag, 1, "on", "", 200,
+                             plastic + "pair_style granular fast no\n", viscous);
+    EXPECT_TRUE(fast.contains("specialised luding/velocity/linear_nohistory kernel"))
+        << fast.output;
+    EXPECT_FALSE(generic.contains("specialised")) << generic.output;
+    expect_fast_kernel_matches_generic_path(fast, generic);
+  }
 }

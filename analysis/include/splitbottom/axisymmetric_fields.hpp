@@ -38,6 +38,9 @@ struct FieldOptions {
   std::size_t skip_blocks = 0;
   double skip_time_s = 0.0;
   double timestep_s = 0.0;
+  // > 0: only blocks whose interval ends at or before this time (a window of the run, for the
+  // approach to the steady state); needs timestep_s > 0
+  double until_time_s = 0.0;
   // Bins occupied (Ncount > 0) in fewer of the blocks used are left out of the fields.
   std::size_t min_blocks = 3;
   ChunkColumns columns;

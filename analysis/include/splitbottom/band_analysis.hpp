@@ -16,9 +16,13 @@
 
 namespace splitbottom {
 
+// Heights: z is measured from the floor of the cell throughout; the laws see the flow above its
+// base z0 (the top of the glued bottom layer, base_height.hpp, or 0 for the floor): z - z0 and
+// the depth H - z0. "z/H" below means (z - z0) / (H - z0).
 struct BandAnalysisOptions {
-  double H_m = 0.0;  // filling height [m] (from the density profile)
-  double Rs_m = 0.0; // split radius [m]
+  double H_m = 0.0;           // filling height above the floor [m] (from the density profile)
+  double Rs_m = 0.0;          // split radius [m]
+  double base_height_m = 0.0; // z0 [m], 0 <= z0 < H
   // Rows with zmin_over_H <= z/H <= zmax_over_H are fitted (Table I of the paper uses 0.1-1,
   // narrowed to 0.1-0.6 at strong cohesion).
   double zmin_over_H = 0.1;
@@ -40,6 +44,9 @@ struct BandRow {
 struct BandAnalysis {
   double H_m = 0.0;
   double Rs_m = 0.0;
+  double base_height_m = 0.0; // z0
+  double depth_m() const { return H_m - base_height_m; }
+  double z_over_H(double z_m) const { return (z_m - base_height_m) / depth_m(); }
   double zmin_over_H = 0.0; // the range actually used
   double zmax_over_H = 0.0;
   std::vector<BandRow> rows;          // every row in range, ascending z
@@ -53,7 +60,8 @@ struct BandAnalysis {
   bool ok() const { return unger.ok() && ries.ok(); }
 };
 
-// Throws std::invalid_argument for H <= 0, Rs <= H or an empty/inverted z range; data problems
+// Throws std::invalid_argument for H <= 0, Rs <= H, z0 outside [0, H), or an empty/inverted z
+// range; data problems
 // are reported through the statuses instead.
 BandAnalysis analyse_band(const Profile &profile, const BandAnalysisOptions &options);
 

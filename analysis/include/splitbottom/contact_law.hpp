@@ -5,15 +5,15 @@
 //   delta* = kp / (kp - k1) phi_f a12                      (delta^p_max, the plastic limit overlap)
 //   k2(dm) = k1 + (kp - k1) min(dm, delta*) / delta*
 //   f_m(dm) = -kc (k2 - k1) / (k2 + kc) min(dm, delta*)    (the pull-off force, <= 0)
-// The constants are the deck's (inputs/split-bottom/parameters.lmp).
+// There are no default values: a run's law comes from its parameters.txt (run_parameters.hpp).
 
 namespace splitbottom {
 
 struct LudingParameters {
-  double k1_N_per_m = 100.0; // loading stiffness
-  double kp_N_per_m = 110.0; // limit unloading stiffness (> k1)
-  double kc_N_per_m = 0.0;   // adhesion stiffness (>= 0)
-  double phi_f = 0.05;       // plastic limit fraction [-]
+  double k1_N_per_m = 0.0; // loading stiffness
+  double kp_N_per_m = 0.0; // limit unloading stiffness (> k1)
+  double kc_N_per_m = 0.0; // adhesion stiffness (>= 0)
+  double phi_f = 0.0;      // plastic limit fraction [-]
 };
 
 // Throws std::invalid_argument naming the value unless 0 < k1 < kp, kc >= 0 and phi_f > 0 (all

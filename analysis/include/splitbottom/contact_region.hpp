@@ -21,14 +21,15 @@ namespace splitbottom {
 // H), and the sign of the erf step A2 (omega rises outwards for A2 > 0, as when the outer part
 // rotates).
 struct BandGeometry {
-  double H_m = 0.0;
+  double H_m = 0.0; // filling height above the floor
   double Rs_m = 0.0;
+  double base_height_m = 0.0; // z0: the laws are evaluated at z - z0 with the depth H - z0
   double beta = 0.0;
   double Wtop_m = 0.0;
   double gamma = 0.0;
   double step_sign = 1.0; // sign of A2: +1 or -1
 
-  // nullopt outside 0 <= z <= H.
+  // nullopt outside z0 <= z <= H.
   std::optional<double> centre_m(double z_m) const;
   std::optional<double> width_m(double z_m) const;
 };

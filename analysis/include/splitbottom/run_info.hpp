@@ -12,6 +12,9 @@
 //
 // The cell is the paper's times `scale` (inputs/split-bottom/parameters.lmp).
 
+#include "splitbottom/cell_geometry.hpp"
+#include "splitbottom/run_parameters.hpp"
+
 #include <cstdint>
 #include <filesystem>
 #include <iosfwd>
@@ -22,30 +25,6 @@
 #include <vector>
 
 namespace splitbottom {
-
-// The paper's cell at scale 1 (parameters.lmp: Ri, Rs, Ro and H0).
-inline constexpr double kPaperInnerRadius_m = 0.0147;
-inline constexpr double kPaperSplitRadius_m = 0.085;
-inline constexpr double kPaperOuterRadius_m = 0.11;
-inline constexpr double kPaperFillingHeight_m = 0.0365;
-
-struct CellGeometry {
-  double inner_radius_m = 0.0;           // Ri, the inner cylinder
-  double split_radius_m = 0.0;           // Rs, where the bottom splits
-  double outer_radius_m = 0.0;           // Ro, the outer cylinder
-  double nominal_filling_height_m = 0.0; // H the deck fills to (the measured H comes from the
-                                         // density profile, see filling_height.hpp)
-};
-
-bool operator==(const CellGeometry &a, const CellGeometry &b);
-inline bool operator!=(const CellGeometry &a, const CellGeometry &b)
-{
-  return !(a == b);
-}
-
-// The paper's cell times `scale` (> 0); H0_m is the deck's H0 (its filling height at scale 1).
-// Throws std::invalid_argument for scale or H0_m <= 0.
-CellGeometry scaled_cell(double scale, double H0_m = kPaperFillingHeight_m);
 
 // The deck's SHEAR line.
 struct ShearLine {
@@ -93,6 +72,8 @@ struct RunInfo {
   CellGeometry cell;
   std::string shear_line;                                     // as printed, for provenance
   std::vector<std::pair<std::string, std::string>> scene_env; // every entry, in file order
+  // parameters.txt: the full parameter set (absent in runs made before the deck wrote it)
+  std::optional<RunParameters> parameters;
 };
 
 bool operator==(const RunInfo &a, const RunInfo &b);
@@ -104,7 +85,8 @@ inline bool operator!=(const RunInfo &a, const RunInfo &b)
 // kc, rot, the speed-up, dt, steps and the angle from the SHEAR line; scale (required, > 0), the
 // scene and H0 (when a --var changed it) from scene.env. Throws std::runtime_error naming the file
 // for a missing scene.env or SHEAR line, a missing or malformed scale, and a scene.env whose kc,
-// speedup or angle contradict the SHEAR line (files of two different runs).
+// speedup or angle contradict the SHEAR line (files of two different runs). parameters.txt,
+// when present, is read too and must agree with the SHEAR line (kc, rot, dt, steps).
 RunInfo read_run_info(const std::filesystem::path &run_folder);
 RunInfo make_run_info(const std::string &folder, const SceneEnv &env, const ShearLine &shear);
 

@@ -52,7 +52,11 @@ struct SweepRow {
   std::string scene;
   double kc_N_per_m = 0.0;
   double mean_diameter_m = 0.0; // 2 <a> of the mobile grains
+  // the run's parameter set (RunParameters::label(), from the folder's parameters.txt; "" when
+  // absent), so that rows of variants name what they come from
+  std::string parameters;
   double H_m = 0.0, Rs_m = 0.0;
+  double base_height_m = 0.0;                  // z0 of the fit: z/H is (z - z0) / (H - z0)
   double zmin_over_H = 0.0, zmax_over_H = 0.0; // the range the laws were fitted on
   std::optional<Measured> bond_number;
   std::string bond_status;

@@ -1,0 +1,76 @@
+#!/usr/bin/env bash
+# The screening study of the paper-parameter issue at half scale: one knob at a time away from the
+# paper's set (kp = 500 N/m, viscous tangential force, friction limit mu |f_n|; dt = t_c/12.5,
+# rotation 4 x 2 pi 0.01 rad/s, 0.5 rad), at kc = 0 and kc = 50 N/m (Bo about 2.8 at this
+# scale), with three independent packings of the reference set for the run-to-run scatter.
+#
+#   bench/screening.sh [--runs DIR] [--results DIR] [--np N] [--only "VARIANT ..."] [--list]
+#
+# Variants (name: what differs from the reference, seed 4711):
+#   ref-s4711 ref-s1 ref-s2   the reference set, packings filled with seeds 4711, 1 and 2
+#   kp110                     kp = 110 N/m (a new fill: the fill's unloading branch changes)
+#   spring                    tangential spring kt = 2/7 k1 (the reference packing)
+#   luding                    friction limit mu |f_n + kc delta| (the reference packing)
+#   dt25                      dt = t_c/25
+#   rate1                     rotation 2 pi 0.01 rad/s (4 times slower, 4 times the steps)
+#   rate0.16                  rotation 0.01 rad/s, the paper's text (25 times the steps)
+#   long                      1.5 rad instead of 0.5
+# Resumable: a finished run (DIR/<variant>/half/kc<kc>/scene.env) is not run again, and an
+# interrupted one continues from its last restart file; a finished run is analysed (with
+# bench/analyse-run.sh, into RESULTS/<variant>/kc<kc>/) when its analysis is missing or older.
+# Defaults: --runs out/screening, --results bench/results/screening. Exit 1 if a run failed.
+set -euo pipefail
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
+root=$(cd "$here/.." && pwd)
+runs=$root/out/screening
+results=$root/bench/results/screening
+np=2
+only=
+all_variants="ref-s4711 ref-s1 ref-s2 spring luding dt25 kp110 rate1 long rate0.16"
+while [[ $# -gt 0 ]]; do
+  case $1 in
+    --runs) runs=${2:?}; shift 2 ;;
+    --results) results=${2:?}; shift 2 ;;
+    --np) np=${2:?}; shift 2 ;;
+    --only) only=${2:?}; shift 2 ;;
+    --list) echo "$all_variants"; exit 0 ;;
+    *) echo "screening: unknown argument '$1'" >&2; exit 2 ;;
+  esac
+done
+runs=$(realpath -m "$runs") results=$(realpath -m "$results")
+variants=${only:-$all_variants}
+base=(--scene half --np "$np" --var dt_frac=12.5)
+
+# the reference packing (seed 4711), shared by the variants that change only the shear
+ref_packing() { "$root/inputs/run-scene" "${base[@]}" --var seed=4711 --fill-only --out "$runs/ref-s4711"; }
+
+knobs() {
+  case $1 in
+    ref-s*) echo "--var seed=${1#ref-s}" ;;
+    kp110) echo "--var seed=4711 --var kp=110" ;;
+    spring) echo "--packing $(ref_packing) --var tangential=spring" ;;
+    luding) echo "--packing $(ref_packing) --var normal_model=luding" ;;
+    dt25) echo "--packing $(ref_packing) --var dt_frac=25" ;;
+    rate1) echo "--packing $(ref_packing) --var speedup=1" ;;
+    rate0.16) echo "--packing $(ref_packing) --var speedup=0.159154943091895" ;;
+    long) echo "--packing $(ref_packing) --var angle=1.5" ;;
+    *) echo "screening: unknown variant '$1' (--list)" >&2; return 2 ;;
+  esac
+}
+
+failed=0
+for v in $variants; do
+  k=$(knobs "$v") || exit 2
+  for kc in 0 50; do
+    run=$runs/$v/half/kc$kc dest=$results/$v/kc$kc
+    if [[ ! -f $run/scene.env ]]; then
+      # shellcheck disable=SC2086
+      "$root/inputs/run-scene" "${base[@]}" --kc "$kc" $k --out "$runs/$v" ||
+        { echo "screening: $v kc = $kc failed" >&2; failed=1; continue; }
+    fi
+    if [[ ! -f $dest/fit.json || $run/scene.env -nt $dest/fit.json ]]; then
+      "$here/analyse-run.sh" "$run" "$dest" || { echo "screening: analysis of $v kc = $kc failed" >&2; failed=1; }
+    fi
+  done
+done
+exit "$failed"
