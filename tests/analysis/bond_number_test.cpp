@@ -77,7 +77,9 @@ TEST(GlobalBondNumber, HandComputedFromTheBottomLayer)
 
 TEST(GlobalBondNumber, ZeroWithoutCohesion)
 {
-  const auto bo = global_bond_number(bottom_set(), {});
+  GlobalBondOptions options;
+  options.law = {100.0, 110.0, 0.0, 0.05};
+  const auto bo = global_bond_number(bottom_set(), options);
   ASSERT_TRUE(bo.ok()) << bo.reason;
   EXPECT_EQ(bo.bond_number, 0.0);
 }
