@@ -1,5 +1,7 @@
 #include "splitbottom/run_info.hpp"
 
+#include "splitbottom/snapshot_h5.hpp"
+
 #include "text_input.hpp"
 
 #include <fmt/format.h>
@@ -248,8 +250,11 @@ RunInfo make_run_info(const std::string &folder, const SceneEnv &env, const Shea
 
 RunInfo read_run_info(const fs::path &run_folder)
 {
+  // a snapshot file carries the run's information in its attributes
+  if (fs::is_regular_file(run_folder)) return SnapshotFile(run_folder).run_info();
   if (!fs::is_directory(run_folder))
-    throw std::runtime_error(fmt::format("{}: not a folder", run_folder.string()));
+    throw std::runtime_error(
+        fmt::format("{}: neither a run folder nor a snapshot file", run_folder.string()));
   const auto shear = read_shear_line(run_folder);
   const auto env = read_scene_env(run_folder / "scene.env");
   auto run = make_run_info(run_folder.string(), env, shear);

@@ -75,9 +75,23 @@ SnapshotDumps find_snapshot_dumps(const fs::path &run_folder)
 RunSnapshots::RunSnapshots(const fs::path &path) : path_(path)
 {
   std::error_code ec;
-  if (fs::is_directory(path, ec))
+  if (fs::is_directory(path, ec)) {
     dumps_ = find_snapshot_dumps(path);
-  else if (fs::is_regular_file(path, ec))
+    // a folder whose dumps were deleted after `sbtool convert`: its one snapshot file
+    if (dumps_->particles.empty() && dumps_->contacts.empty()) {
+      std::vector<fs::path> h5;
+      for (const auto &e : fs::directory_iterator(path))
+        if (e.is_regular_file() && e.path().extension() == ".h5") h5.push_back(e.path());
+      if (h5.size() > 1)
+        throw std::runtime_error(fmt::format("{}: no dumps and {} snapshot files (*.h5): which "
+                                             "one? give it as --run",
+                                             path.string(), h5.size()));
+      if (h5.size() == 1) {
+        file_ = std::make_unique<SnapshotFile>(h5.front());
+        dumps_.reset();
+      }
+    }
+  } else if (fs::is_regular_file(path, ec))
     file_ = std::make_unique<SnapshotFile>(path);
   else
     throw std::runtime_error(

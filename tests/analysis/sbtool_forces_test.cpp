@@ -278,3 +278,58 @@ TEST_F(SbtoolCli, StressIntegratesToTheVirial)
 }
 
 } // namespace
+
+namespace {
+
+double bond_number_of(const nlohmann::json &j)
+{
+  return j["global"]["bond_number"].get<double>();
+}
+
+} // namespace
+
+TEST_F(SbtoolCli, SnapshotCommandsReadTheHdf5File)
+{
+  const auto folder = dir_ / "kc50", h5 = dir_ / "run.h5";
+  write_block_run(folder, 0.05);
+  auto r = run("bond --run '" + folder.string() + "' --json '" + path("dumps.json") + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  r = run("convert --run '" + folder.string() + "' --out '" + h5.string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  // the file in place of the folder: the run's information (kp = 110 in its parameters) from its
+  // attributes, the same Bond number
+  r = run("bond --run '" + h5.string() + "' --json '" + path("h5.json") + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_CONTAINS(r.output, "kp = 110 N/m");
+  const auto from_dumps = nlohmann::json::parse(std::ifstream(path("dumps.json")));
+  const auto from_h5 = nlohmann::json::parse(std::ifstream(path("h5.json")));
+  EXPECT_EQ(bond_number_of(from_h5), bond_number_of(from_dumps));
+  // stress reads it as far as its own need of two snapshots after 0.1 rad (this run has one at
+  // 0.05 rad): the rotation and time step came from the file
+  r = run("stress --run '" + h5.string() + "' --out '" + path("stress.csv") + "'");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_CONTAINS(r.output, "run.h5: 0 snapshot(s) after 0.1 rad");
+  // a run folder whose dumps were deleted after the conversion reads its HDF5 file
+  for (const auto &e : fs::directory_iterator(folder))
+    if (e.path().extension() == ".dump") fs::remove(e.path());
+  fs::copy_file(h5, folder / "snapshots.h5");
+  r = run("bond --run '" + folder.string() + "' --json '" + path("folder.json") + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(bond_number_of(nlohmann::json::parse(std::ifstream(path("folder.json")))),
+            bond_number_of(from_dumps));
+  // a truncated and a corrupted file: exit 2, naming the file
+  const auto size = fs::file_size(h5);
+  fs::copy_file(h5, dir_ / "cut.h5");
+  fs::resize_file(dir_ / "cut.h5", size / 2);
+  r = run("bond --run '" + (dir_ / "cut.h5").string() + "' --json '" + path("cut.json") + "'");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_CONTAINS(r.output, "cut.h5");
+  splitbottom::test::write_text(dir_ / "junk.h5", std::string(4096, 'x'));
+  const std::string out = " --out '" + path("x.csv") + "'";
+  for (const std::string cmd : {std::string("bond"), "stress" + out, "coarse" + out}) {
+    r = run(cmd + " --run '" + (dir_ / "junk.h5").string() + "'");
+    EXPECT_EQ(r.exit_code, 2) << cmd << ": " << r.output;
+    EXPECT_CONTAINS(r.output, "junk.h5");
+    EXPECT_FALSE(fs::exists(path("x.csv"))) << cmd << ": something was written";
+  }
+}

@@ -86,7 +86,8 @@ inline bool operator!=(const RunInfo &a, const RunInfo &b)
 // scene and H0 (when a --var changed it) from scene.env. Throws std::runtime_error naming the file
 // for a missing scene.env or SHEAR line, a missing or malformed scale, and a scene.env whose kc,
 // speedup or angle contradict the SHEAR line (files of two different runs). parameters.txt,
-// when present, is read too and must agree with the SHEAR line (kc, rot, dt, steps).
+// when present, is read too and must agree with the SHEAR line (kc, rot, dt, steps). A regular
+// file is taken as a snapshot file (`sbtool convert`), whose attributes hold the same.
 RunInfo read_run_info(const std::filesystem::path &run_folder);
 RunInfo make_run_info(const std::string &folder, const SceneEnv &env, const ShearLine &shear);
 

@@ -31,8 +31,9 @@ SnapshotDumps find_snapshot_dumps(const std::filesystem::path &run_folder);
 
 class RunSnapshots {
  public:
-  // A folder: its dumps (one frame per file, as the deck writes them); a file: a snapshot file.
-  // Throws std::runtime_error for a path that is neither, or as SnapshotFile does.
+  // A folder: its dumps (one frame per file, as the deck writes them), or, when it has none, its
+  // one snapshot file (*.h5); a file: a snapshot file. Throws std::runtime_error for a path that
+  // is neither, a folder without dumps but with several *.h5 files, or as SnapshotFile does.
   explicit RunSnapshots(const std::filesystem::path &path);
   RunSnapshots(RunSnapshots &&) noexcept;
   RunSnapshots &operator=(RunSnapshots &&) noexcept;
