@@ -154,7 +154,8 @@ TEST_F(RunFolder, NamesWhatIsMissing)
   write("scene.env", "scene=tiny\nkc=0\nscale=big\n");
   EXPECT_CONTAINS(error_of([&] { read_run_info(dir_); }),
                   "scene.env: scale = 'big' is not a number");
-  EXPECT_CONTAINS(error_of([&] { read_run_info(dir_ / "nowhere"); }), "nowhere: neither a run folder nor a snapshot file");
+  EXPECT_CONTAINS(error_of([&] { read_run_info(dir_ / "nowhere"); }),
+                  "nowhere: neither a run folder nor a snapshot file");
 }
 
 TEST_F(RunFolder, RejectsFilesOfDifferentRuns)
