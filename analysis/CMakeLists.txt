@@ -46,6 +46,7 @@ add_library(splitbottom_analysis STATIC
   src/sweep_table.cpp
   src/synthetic_profile.cpp
   src/unger_fit.cpp
+  src/variant_comparison.cpp
 )
 add_library(splitbottom::analysis ALIAS splitbottom_analysis)
 target_include_directories(splitbottom_analysis
@@ -70,6 +71,7 @@ endif()
 add_executable(sbtool
   tool/main.cpp
   tool/bond_command.cpp
+  tool/compare_command.cpp
   tool/coarse_command.cpp
   tool/contacts_command.cpp
   tool/convert_command.cpp

@@ -18,6 +18,9 @@
 # Resumable: a finished run (DIR/<variant>/half/kc<kc>/scene.env) is not run again, and an
 # interrupted one continues from its last restart file; a finished run is analysed (with
 # bench/analyse-run.sh, into RESULTS/<variant>/kc<kc>/) when its analysis is missing or older.
+# Then RESULTS/compare.md and compare.csv (sbtool compare: every variant against the mean and
+# standard deviation of the ref-s* packings) and per run windows.txt/csv (sbtool windows: the
+# approach to the steady state per 0.1 rad), and RESULTS/command.txt.
 # Defaults: --runs out/screening, --results bench/results/screening. Exit 1 if a run failed.
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
@@ -58,6 +61,7 @@ knobs() {
   esac
 }
 
+sbtool=${SBTOOL:-${SPLITBOTTOM_BUILD_DIR:-$root/build}/analysis/sbtool}
 failed=0
 for v in $variants; do
   k=$(knobs "$v") || exit 2
@@ -73,4 +77,18 @@ for v in $variants; do
     fi
   done
 done
+# the table of effects against the scatter of the reference packings (all variants analysed so far)
+refs=() others=()
+for d in "$results"/*/; do
+  d=${d%/}
+  [[ -d $d/kc0 ]] || continue
+  case $(basename "$d") in ref-s*) refs+=(--reference "$d") ;; *) others+=(--in "$d") ;; esac
+done
+if [[ ${#refs[@]} -ge 4 ]]; then
+  "$sbtool" compare "${refs[@]}" ${others[@]+"${others[@]}"} --markdown "$results/compare.md" \
+    --csv "$results/compare.csv" >/dev/null
+  for d in "$results"/*/kc*/; do "$sbtool" windows --run "$runs/$(basename "$(dirname "$d")")/half/$(basename "$d")" \
+    --csv "$d/windows.csv" >"$d/windows.txt" 2>&1 || true; done
+fi
+echo "bench/screening.sh --runs $(realpath --relative-to="$root" "$runs") --np $np${only:+ --only \"$only\"}" >"$results/command.txt"
 exit "$failed"

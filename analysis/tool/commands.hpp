@@ -203,4 +203,11 @@ struct WindowsArgs {
 CLI::App *add_windows_command(CLI::App &app, WindowsArgs &args);
 int run_windows(const WindowsArgs &args);
 
+struct CompareArgs {
+  std::vector<std::string> references, variants;
+  std::string markdown_out, csv_out;
+};
+CLI::App *add_compare_command(CLI::App &app, CompareArgs &args);
+int run_compare(const CompareArgs &args);
+
 } // namespace sbtool

@@ -31,6 +31,7 @@ int main(int argc, char **argv)
   sbtool::ContactsArgs contacts_args;
   sbtool::SnapshotPlotArgs snapshot_args;
   sbtool::WindowsArgs windows_args;
+  sbtool::CompareArgs compare_args;
   auto *convert = sbtool::add_convert_command(app, convert_args);
   auto *fields = sbtool::add_fields_command(app, fields_args);
   auto *fit = sbtool::add_fit_command(app, fit_args);
@@ -44,6 +45,7 @@ int main(int argc, char **argv)
   auto *contacts = sbtool::add_contacts_command(app, contacts_args);
   auto *snapshot = sbtool::add_snapshot_command(app, snapshot_args);
   auto *windows = sbtool::add_windows_command(app, windows_args);
+  auto *compare = sbtool::add_compare_command(app, compare_args);
 
   try {
     app.parse(argc, argv);
@@ -67,6 +69,7 @@ int main(int argc, char **argv)
     if (*contacts) return sbtool::run_contacts(contacts_args);
     if (*snapshot) return sbtool::run_snapshot(snapshot_args);
     if (*windows) return sbtool::run_windows(windows_args);
+    if (*compare) return sbtool::run_compare(compare_args);
   } catch (const std::exception &e) {
     fmt::print(stderr, "sbtool: error: {}\n", e.what());
     return sbtool::exit_usage;

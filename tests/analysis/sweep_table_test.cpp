@@ -1,6 +1,7 @@
 // The sweep table reads back what `sbtool fit`, `bond` and `forces` and inputs/run-scene wrote.
 
 #include "splitbottom/sweep_table.hpp"
+#include "splitbottom/variant_comparison.hpp"
 
 #include "dump_file_support.hpp"
 #include "test_expectations.hpp"
@@ -12,6 +13,8 @@
 #include <iterator>
 #include <stdexcept>
 #include <string>
+#include <tuple>
+#include <vector>
 
 namespace {
 
@@ -195,3 +198,47 @@ TEST_F(SweepFolder, MissingOrMalformedFilesAreNamed)
 }
 
 } // namespace
+
+namespace {
+
+splitbottom::VariantMeasures variant(const std::string &name, double beta0, double beta50,
+                                     double W0, double W50)
+{
+  splitbottom::VariantMeasures v;
+  v.name = name;
+  v.parameters = "kp500 viscous luding/fn";
+  for (const auto &[kc, beta, W] : {std::tuple{0.0, beta0, W0}, std::tuple{50.0, beta50, W50}}) {
+    splitbottom::SweepRow r;
+    r.kc_N_per_m = kc;
+    r.beta = splitbottom::Measured{beta, 0.05};
+    r.W_top_m = splitbottom::Measured{W, 1e-4};
+    v.rows.push_back(r);
+  }
+  v.width_ratio = W50 / W0;
+  return v;
+}
+
+} // namespace
+
+TEST(VariantComparison, SetsVariantsAgainstTheReferenceScatter)
+{
+  // references: beta at kc = 0 of 2.5 and 2.7 (mean 2.6, sd 0.1414); a variant at 3.0 is
+  // (3.0 - 2.6) / 0.1414 = 2.8 sd away
+  const auto c = splitbottom::compare_variants(
+      {variant("ref-a", 2.5, 2.6, 7e-3, 7e-3), variant("ref-b", 2.7, 2.8, 8e-3, 7e-3)},
+      {variant("spring", 3.0, 2.7, 7.5e-3, 9e-3)});
+  ASSERT_EQ(c.kcs, (std::vector<double>{0.0, 50.0}));
+  EXPECT_EQ(c.measure_names.front(), "beta@kc0");
+  EXPECT_EQ(c.measure_names.back(), "Rc_top shift");
+  EXPECT_EQ(c.reference[0].n, 2u);
+  EXPECT_NEAR(c.reference[0].mean, 2.6, 1e-12);
+  EXPECT_NEAR(c.reference[0].sd, std::sqrt(0.02), 1e-12);
+  EXPECT_EQ(c.reference[1].n, 0u); // gamma was not measured
+  const auto md = splitbottom::comparison_markdown(c);
+  EXPECT_CONTAINS(md, "| reference (mean ± sd, n) | | 2.600 ± 0.141 (2) | — |");
+  EXPECT_CONTAINS(md, "| spring | kp500 viscous luding/fn | 3.000 (+2.8 sd) |");
+  // W_top ratio: references 1.0 and 0.875 (mean 0.9375, sd 0.0884), the variant 1.2
+  EXPECT_CONTAINS(md, "1.200 (+3.0 sd)"); // (1.2 - 0.9375) / 0.0884
+  EXPECT_THROW(splitbottom::compare_variants({variant("ref-a", 2.5, 2.6, 7e-3, 7e-3)}, {}),
+               std::invalid_argument);
+}

@@ -1,0 +1,60 @@
+#pragma once
+
+// A screening of parameter variants against the scatter of independent reference runs: for each
+// variant (a folder with one analysis folder per kc, kc<kc>/, as bench/analyse-run.sh writes
+// them), the band's measures at each kc and between the two ends of the kc range, set against the
+// mean and standard deviation of the same measures over the reference variants (independent
+// packings of one parameter set).
+
+#include "splitbottom/sweep_table.hpp"
+
+#include <cstddef>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace splitbottom {
+
+// The measures compared, per kc: beta, gamma, Wtop [m] (Ries), Rc and W at the top [m]; and with
+// the lowest (kc_lo) and highest (kc_hi) kc of the variant: W_top(kc_hi) / W_top(kc_lo) and
+// Rc_top(kc_hi) - Rc_top(kc_lo) [m].
+struct VariantMeasures {
+  std::string name;                     // the folder's name
+  std::string parameters;               // the parameter set of its runs (RunParameters::label())
+  std::vector<SweepRow> rows;           // by kc, ascending
+  std::optional<double> width_ratio;    // W_top(kc_hi) / W_top(kc_lo)
+  std::optional<double> centre_shift_m; // Rc_top(kc_hi) - Rc_top(kc_lo)
+};
+
+// Reads <folder>/kc*/ (each a folder read_sweep_row reads). Throws std::runtime_error naming the
+// folder when it has no kc*/ subfolder, or as read_sweep_row.
+VariantMeasures read_variant(const std::filesystem::path &folder);
+
+struct Scatter {
+  std::size_t n = 0; // reference values present
+  double mean = 0.0;
+  double sd = 0.0; // sample standard deviation (n - 1); 0 for n < 2
+};
+
+struct Comparison {
+  std::vector<double> kcs;                // the kc columns, ascending
+  std::vector<std::string> measure_names; // "beta@kc0", ..., "W_top ratio", "Rc_top shift"
+  std::vector<Scatter> reference;         // per measure
+  std::vector<VariantMeasures> variants;  // the references first, then the others
+  std::vector<std::vector<std::optional<double>>> values; // [variant][measure]
+  std::size_t n_reference = 0;
+};
+
+// The references must share their kc values; a variant's kc that the references lack is not
+// compared. Throws std::invalid_argument for fewer than two references.
+Comparison compare_variants(const std::vector<VariantMeasures> &references,
+                            const std::vector<VariantMeasures> &others);
+
+// Markdown: one row per variant, each measure as value and, for the other variants, its
+// difference from the reference mean in units of the reference standard deviation; the
+// reference row gives mean +- sd (n).
+std::string comparison_markdown(const Comparison &c);
+std::string comparison_csv(const Comparison &c);
+
+} // namespace splitbottom

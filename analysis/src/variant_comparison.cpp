@@ -1,0 +1,182 @@
+#include "splitbottom/variant_comparison.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace splitbottom {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::optional<double> value_of(const std::optional<Measured> &m)
+{
+  if (!m) return std::nullopt;
+  return m->value;
+}
+
+// The measures of one kc row, in the order of measure_suffixes.
+const char *const kMeasures[] = {"beta", "gamma", "Wtop", "Rc_top", "W_top"};
+
+std::optional<double> measure(const SweepRow &r, std::size_t k)
+{
+  switch (k) {
+  case 0:
+    return value_of(r.beta);
+  case 1:
+    return value_of(r.gamma);
+  case 2:
+    return value_of(r.Wtop_m);
+  case 3:
+    return value_of(r.Rc_top_m);
+  default:
+    return value_of(r.W_top_m);
+  }
+}
+
+const SweepRow *row_at(const VariantMeasures &v, double kc)
+{
+  for (const auto &r : v.rows)
+    if (r.kc_N_per_m == kc) return &r;
+  return nullptr;
+}
+
+std::string number(std::optional<double> v, const std::string &name)
+{
+  if (!v) return "—";
+  // lengths in mm
+  const bool length = name.find("Wtop") == 0 || name.find("Rc_top") == 0 ||
+                      name.find("W_top@") == 0 || name == "Rc_top shift";
+  return length ? fmt::format("{:.2f}", 1e3 * *v) : fmt::format("{:.3f}", *v);
+}
+
+} // namespace
+
+VariantMeasures read_variant(const fs::path &folder)
+{
+  VariantMeasures v;
+  v.name = folder.filename().string();
+  if (v.name.empty()) v.name = folder.parent_path().filename().string();
+  std::error_code ec;
+  if (!fs::is_directory(folder, ec))
+    throw std::runtime_error(fmt::format("{}: not a folder", folder.string()));
+  for (const auto &e : fs::directory_iterator(folder)) {
+    const auto name = e.path().filename().string();
+    if (e.is_directory() && name.rfind("kc", 0) == 0) v.rows.push_back(read_sweep_row(e.path()));
+  }
+  if (v.rows.empty())
+    throw std::runtime_error(fmt::format("{}: no kc*/ analysis folder", folder.string()));
+  std::sort(v.rows.begin(), v.rows.end(),
+            [](const SweepRow &a, const SweepRow &b) { return a.kc_N_per_m < b.kc_N_per_m; });
+  v.parameters = v.rows.front().parameters;
+  const auto &lo = v.rows.front(), &hi = v.rows.back();
+  if (v.rows.size() >= 2 && lo.W_top_m && hi.W_top_m && lo.W_top_m->value > 0.0)
+    v.width_ratio = hi.W_top_m->value / lo.W_top_m->value;
+  if (v.rows.size() >= 2 && lo.Rc_top_m && hi.Rc_top_m)
+    v.centre_shift_m = hi.Rc_top_m->value - lo.Rc_top_m->value;
+  return v;
+}
+
+Comparison compare_variants(const std::vector<VariantMeasures> &references,
+                            const std::vector<VariantMeasures> &others)
+{
+  if (references.size() < 2)
+    throw std::invalid_argument(fmt::format(
+        "comparison: {} reference variant(s); the scatter needs two or more", references.size()));
+  Comparison c;
+  for (const auto &r : references.front().rows) c.kcs.push_back(r.kc_N_per_m);
+  for (const double kc : c.kcs)
+    for (const char *m : kMeasures) c.measure_names.push_back(fmt::format("{}@kc{:g}", m, kc));
+  c.measure_names.push_back("W_top ratio");
+  c.measure_names.push_back("Rc_top shift");
+  c.n_reference = references.size();
+  c.variants = references;
+  c.variants.insert(c.variants.end(), others.begin(), others.end());
+  for (const auto &v : c.variants) {
+    std::vector<std::optional<double>> values;
+    for (const double kc : c.kcs) {
+      const SweepRow *r = row_at(v, kc);
+      for (std::size_t k = 0; k < std::size(kMeasures); ++k)
+        values.push_back(r ? measure(*r, k) : std::nullopt);
+    }
+    values.push_back(v.width_ratio);
+    values.push_back(v.centre_shift_m);
+    c.values.push_back(std::move(values));
+  }
+  for (std::size_t m = 0; m < c.measure_names.size(); ++m) {
+    Scatter s;
+    double sum = 0.0, sum2 = 0.0;
+    for (std::size_t v = 0; v < c.n_reference; ++v)
+      if (const auto x = c.values[v][m]) {
+        sum += *x;
+        sum2 += *x * *x;
+        ++s.n;
+      }
+    if (s.n > 0) s.mean = sum / static_cast<double>(s.n);
+    if (s.n > 1)
+      s.sd = std::sqrt(std::max(0.0, (sum2 - static_cast<double>(s.n) * s.mean * s.mean) /
+                                         static_cast<double>(s.n - 1)));
+    c.reference.push_back(s);
+  }
+  return c;
+}
+
+std::string comparison_markdown(const Comparison &c)
+{
+  std::string s = "| variant | set |";
+  std::string rule = "|---|---|";
+  for (const auto &m : c.measure_names) {
+    s += " " + m + " |";
+    rule += "---|";
+  }
+  s += "\n" + rule + "\n";
+  s += "| reference (mean ± sd, n) | |";
+  for (std::size_t m = 0; m < c.measure_names.size(); ++m) {
+    const auto &r = c.reference[m];
+    s += r.n == 0 ? " — |"
+                  : fmt::format(" {} ± {} ({}) |", number(r.mean, c.measure_names[m]),
+                                number(r.sd, c.measure_names[m]), r.n);
+  }
+  s += "\n";
+  for (std::size_t v = 0; v < c.variants.size(); ++v) {
+    s += fmt::format("| {} | {} |", c.variants[v].name, c.variants[v].parameters);
+    for (std::size_t m = 0; m < c.measure_names.size(); ++m) {
+      const auto &x = c.values[v][m];
+      const auto &r = c.reference[m];
+      s += " " + number(x, c.measure_names[m]);
+      // the others' distance from the reference mean, in reference standard deviations
+      if (v >= c.n_reference && x && r.n >= 2 && r.sd > 0.0)
+        s += fmt::format(" ({:+.1f} sd)", (*x - r.mean) / r.sd);
+      s += " |";
+    }
+    s += "\n";
+  }
+  return s;
+}
+
+std::string comparison_csv(const Comparison &c)
+{
+  std::string s = "variant,parameters,reference";
+  for (const auto &m : c.measure_names) s += "," + m;
+  s += "\n";
+  auto cell = [](const std::optional<double> &x) {
+    return x ? fmt::format("{:.10g}", *x) : std::string();
+  };
+  for (const char *what : {"mean", "sd"}) {
+    s += fmt::format("reference {},,", what);
+    for (const auto &r : c.reference)
+      s += "," + (r.n == 0 ? std::string() : cell(what[0] == 'm' ? r.mean : r.sd));
+    s += "\n";
+  }
+  for (std::size_t v = 0; v < c.variants.size(); ++v) {
+    s += fmt::format("{},{},{}", c.variants[v].name, c.variants[v].parameters,
+                     v < c.n_reference ? "yes" : "no");
+    for (const auto &x : c.values[v]) s += "," + cell(x);
+    s += "\n";
+  }
+  return s;
+}
+
+} // namespace splitbottom

@@ -1,0 +1,41 @@
+// `sbtool compare`: parameter variants against the scatter of independent reference runs.
+
+#include "commands.hpp"
+#include "snapshot_args.hpp"
+
+#include "splitbottom/variant_comparison.hpp"
+
+#include <fmt/format.h>
+
+namespace sbtool {
+
+CLI::App *add_compare_command(CLI::App &app, CompareArgs &args)
+{
+  auto *cmd = app.add_subcommand(
+      "compare", "Variants of a parameter set against the scatter of independent reference runs: "
+                 "beta, gamma, Wtop, Rc and W at the top per kc, and the change of W and Rc "
+                 "between the lowest and the highest kc");
+  cmd->add_option("--reference", args.references,
+                  "A reference variant: a folder with kc<kc>/ analysis folders "
+                  "(bench/analyse-run.sh); two or more, independent packings of one set")
+      ->required();
+  cmd->add_option("--in", args.variants, "A variant to compare (the same layout)");
+  cmd->add_option("--markdown", args.markdown_out, "Write the table as markdown");
+  cmd->add_option("--csv", args.csv_out, "Write the table as CSV");
+  return cmd;
+}
+
+int run_compare(const CompareArgs &args)
+{
+  std::vector<splitbottom::VariantMeasures> references, variants;
+  for (const auto &f : args.references) references.push_back(splitbottom::read_variant(f));
+  for (const auto &f : args.variants) variants.push_back(splitbottom::read_variant(f));
+  const auto c = splitbottom::compare_variants(references, variants);
+  const auto md = splitbottom::comparison_markdown(c);
+  fmt::print("{}", md);
+  if (!args.markdown_out.empty()) open_output_file(args.markdown_out) << md;
+  if (!args.csv_out.empty()) open_output_file(args.csv_out) << splitbottom::comparison_csv(c);
+  return exit_ok;
+}
+
+} // namespace sbtool
