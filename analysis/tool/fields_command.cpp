@@ -136,10 +136,16 @@ int run_fields(const FieldsArgs &args)
   options.columns.z = args.z_column;
   const auto fields = splitbottom::average_fields(file, options);
 
-  // the base of the flow, from the glued grains of the run's first particle snapshot
-  const auto base = args.run.empty()
-                        ? std::nullopt
-                        : splitbottom::measure_run_base_height(splitbottom::RunSnapshots(args.run));
+  // the base of the flow, from the glued grains of the run's first particle snapshot; a run
+  // without a glued bottom still has its fields (fit then measures z from the floor)
+  std::optional<splitbottom::BaseHeight> base;
+  if (!args.run.empty()) {
+    try {
+      base = splitbottom::measure_run_base_height(splitbottom::RunSnapshots(args.run));
+    } catch (const std::runtime_error &e) {
+      fmt::print(stderr, "sbtool fields: warning: no base of the flow: {}\n", e.what());
+    }
+  }
 
   if (args.out == "-")
     splitbottom::write_fields_csv(std::cout, fields, args.min_sigma);

@@ -291,6 +291,27 @@ TEST_F(SbtoolCli, FieldsThenFitWithAutoH)
   const auto j = nlohmann::json::parse(in);
   EXPECT_NEAR(j["H_m"].get<double>(), 0.0365, 1e-9);
   EXPECT_NEAR(j["unger"]["parameters"]["beta"]["value"].get<double>(), 2.3, 0.05) << j.dump(2);
+  // no glued bottom in these fields: the default base is the floor, and says so; auto refuses
+  EXPECT_CONTAINS(r.output, "base z0 = 0 m (the floor: ");
+  EXPECT_EQ(j["base_height_m"].get<double>(), 0.0);
+  r = run("fit --profile '" + profile + "' --H auto --fields '" + fields +
+          "' --Rs 0.085 --base auto");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_CONTAINS(r.output, "no base.height_m for --base auto");
+  // with a measured base, auto is the default and fit.json records it; --base floor overrides
+  auto with_base = fj;
+  with_base["base"] = {{"height_m", 0.002}};
+  write_file(path("fields-base.json"), with_base.dump());
+  r = run("fit --profile '" + profile + "' --H auto --fields '" + path("fields-base.json") +
+          "' --Rs 0.085 --json '" + path("fit-base.json") + "'");
+  EXPECT_LE(r.exit_code, 1) << r.output;
+  EXPECT_CONTAINS(r.output, "base z0 = 0.002 m (the top of the glued bottom layer");
+  EXPECT_EQ(nlohmann::json::parse(std::ifstream(path("fit-base.json")))["base_height_m"], 0.002);
+  r = run("fit --profile '" + profile + "' --H auto --fields '" + path("fields-base.json") +
+          "' --Rs 0.085 --base floor");
+  EXPECT_CONTAINS(r.output, "base z0 = 0 m (the floor)");
+  r = run("fit --profile '" + profile + "' --H 0.0365 --Rs 0.085 --base -1");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
 
   // --Rs auto: the chunks alone do not say the cell; a run's fields JSON does
   r = run("fit --profile '" + profile + "' --H auto --fields '" + fields + "' --Rs auto");
