@@ -18,7 +18,8 @@ ORIG_TARBALL=lammps_20250204+dfsg.1.orig.tar.xz
 ORIG_SHA256=3671165bd52fad36734e0a9136c5bc5ecb225e03988f8c89aa13366a8b53b1c7
 
 # Packages: GRANULAR (the contact models), PLUGIN (run-time loading of ours). Nothing else is needed by
-# the scenes: fix move, fix ave/chunk, compute chunk/atom, dump custom/local are in the core.
+# the scenes: fix move, fix ave/chunk, compute chunk/atom, dump custom/local are in the core. No
+# KSPACE, so no FFT library (see docs/design.md on why the analysis has none either).
 CMAKE_OPTS=(
   -DCMAKE_BUILD_TYPE=Release
   -DBUILD_SHARED_LIBS=on
@@ -28,7 +29,6 @@ CMAKE_OPTS=(
   -DPKG_GRANULAR=on
   -DPKG_PLUGIN=on
   -DWITH_JPEG=off -DWITH_PNG=off -DWITH_FFMPEG=off -DWITH_GZIP=on
-  -DFFT=FFTW3
 )
 
 cache=${SPLITBOTTOM_CACHE:-${XDG_CACHE_HOME:-$HOME/.cache}/splitbottom}

@@ -4,7 +4,7 @@ set -euo pipefail
 
 PACKAGES=(
   build-essential cmake ninja-build pkg-config git xz-utils dpkg-dev ca-certificates
-  openmpi-bin libopenmpi-dev libfftw3-dev libhdf5-dev
+  openmpi-bin libopenmpi-dev libhdf5-dev
   libgtest-dev libgmock-dev
   libgsl-dev libcli11-dev libfmt-dev nlohmann-json3-dev
   gnuplot-nox clang-format
