@@ -14,10 +14,13 @@
 # profile comes from the particle snapshots coarse-grained with a Gaussian of WIDTH mean radii
 # (sbtool coarse) instead of the deck's fix ave/chunk bins (H still comes from those).
 # Exit status: 0 ok, 1 a fit failed (the folder is written, see fit.txt), 2 the analysis failed
-# (the folder is not written). Needs SBTOOL (default: build/analysis/sbtool).
+# (the folder is not written). sbtool: the build's (tools.env), or SBTOOL.
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
-sbtool=${SBTOOL:-${SPLITBOTTOM_BUILD_DIR:-$here/../build}/analysis/sbtool}
+root=$(cd "$here/.." && pwd)
+source "$root/tools/toolchain.sh"
+need_sbtool
+sbtool=$SBTOOL
 [[ $# -ge 2 ]] || { sed -n '2,19p' "$0" | sed 's/^# \{0,1\}//' >&2; exit 2; }
 run=$1 dest=$2; shift 2
 skip_angle=0.1 zmin=0.1 zmax=0.9 forces=1 coarse=

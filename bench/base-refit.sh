@@ -8,7 +8,10 @@
 # mean grain diameter, 2.2 mm (the new runs measure 2.21 mm, `sbtool fields`, fields.json base).
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
-sbtool=${SBTOOL:-${SPLITBOTTOM_BUILD_DIR:-$here/../build}/analysis/sbtool}
+root=$(cd "$here/.." && pwd)
+source "$root/tools/toolchain.sh"
+need_sbtool
+sbtool=$SBTOOL
 base=0.0022 report=$here/results/base-refit.txt
 while [[ $# -gt 0 ]]; do
   case $1 in

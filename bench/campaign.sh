@@ -54,7 +54,10 @@ done
 mkdir -p "$runs" "$results"
 runs=$(cd "$runs" && pwd)
 results=$(cd "$results" && pwd)
-sbtool=$BUILD/analysis/sbtool
+root=$ROOT
+source "$root/tools/toolchain.sh"
+need_sbtool
+sbtool=$SBTOOL
 
 failed=()
 for kc in $kcs; do

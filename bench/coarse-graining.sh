@@ -14,7 +14,9 @@
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 root=$(cd "$here/.." && pwd)
-sbtool=${SBTOOL:-${SPLITBOTTOM_BUILD_DIR:-$root/build}/analysis/sbtool}
+source "$root/tools/toolchain.sh"
+need_sbtool
+sbtool=$SBTOOL
 run=$root/out/campaign/half/kc0 rounds=3 report=$root/bench/results/coarse-graining.txt
 while [[ $# -gt 0 ]]; do
   case $1 in

@@ -13,7 +13,6 @@
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 root=$(cd "$here/.." && pwd)
-build=${SPLITBOTTOM_BUILD_DIR:-$root/build}
 np=1; steps=1000; rounds=3; out=$root/out/bench
 while [[ $# -gt 0 ]]; do
   case $1 in
@@ -21,10 +20,9 @@ while [[ $# -gt 0 ]]; do
     --out) out=$2; shift 2 ;; *) echo "unknown argument $1" >&2; exit 2 ;;
   esac
 done
-lroot=$(sed -n 's/^LAMMPS_ROOT:PATH=//p' "$build/CMakeCache.txt")
-LMP=${LMP:-$lroot/bin/lmp}
-export LAMMPS_PLUGIN_PATH=${LAMMPS_PLUGIN_PATH:-$build/plugins}
-mpi=(); [[ $np -eq 1 ]] || mpi=(mpirun -np "$np" --allow-run-as-root)
+source "$root/tools/toolchain.sh"
+need_lmp
+mapfile -t mpi < <(mpi_launcher "$np")
 mkdir -p "$out"
 
 if [[ ! -f $out/packing.data ]]; then

@@ -35,7 +35,6 @@
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 root=$(cd "$here/.." && pwd)
-build=${SPLITBOTTOM_BUILD_DIR:-$root/build}
 steps=1000; rounds=3; kc=0; np=1; out=$root/out/bench
 # the command line as recorded in the results, without the (machine-specific) --out folder
 args=$(printf '%s ' "$@" | sed -E 's/--out [^ ]+ ?//')
@@ -46,9 +45,8 @@ while [[ $# -gt 0 ]]; do
     --out) out=$2; shift 2 ;; *) echo "unknown argument $1" >&2; exit 2 ;;
   esac
 done
-lroot=$(sed -n 's/^LAMMPS_ROOT:PATH=//p' "$build/CMakeCache.txt")
-LMP=${LMP:-$lroot/bin/lmp}
-export LAMMPS_PLUGIN_PATH=${LAMMPS_PLUGIN_PATH:-$build/plugins}
+source "$root/tools/toolchain.sh"
+need_lmp
 mkdir -p "$out"
 
 # LIGGGHTS is not a project dependency: install Debian's package on demand.
@@ -177,11 +175,7 @@ run_model() {
     'BEGIN {if (t == "" || n == "") exit 1; printf "%.6g\n", t*p/(n*s)*1e6}'
 }
 
-mpi=()
-if [[ $np -gt 1 ]]; then
-  mpi=(mpirun -np "$np")
-  [[ $(id -u) -ne 0 ]] || mpi+=(--allow-run-as-root)
-fi
+mapfile -t mpi < <(mpi_launcher "$np")
 declare -A samples
 for ((r = 1; r <= rounds; r++)); do
   for m in "${order[@]}"; do samples[$m]+="$(run_model "$m" "${models[$m]}") "; done

@@ -61,7 +61,9 @@ knobs() {
   esac
 }
 
-sbtool=${SBTOOL:-${SPLITBOTTOM_BUILD_DIR:-$root/build}/analysis/sbtool}
+source "$root/tools/toolchain.sh"
+need_sbtool
+sbtool=$SBTOOL
 failed=0
 for v in $variants; do
   k=$(knobs "$v") || exit 2

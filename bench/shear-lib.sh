@@ -1,11 +1,9 @@
+# shellcheck shell=bash
 # Sourced by the bench scripts that run the shear deck directly on a scene's packing.
 # Needs `root` (the repository) to be set.
 
-build=${SPLITBOTTOM_BUILD_DIR:-$root/build}
-lroot=$(sed -n 's/^LAMMPS_ROOT:PATH=//p' "$build/CMakeCache.txt" 2>/dev/null || true)
-LMP=${LMP:-$lroot/bin/lmp}
-export LAMMPS_PLUGIN_PATH=${LAMMPS_PLUGIN_PATH:-$build/plugins}
-[[ -x $LMP ]] || { echo "$(basename "$0"): lmp not found at '$LMP' (build the project)" >&2; exit 2; }
+source "$root/tools/toolchain.sh"
+need_lmp
 
 # The cell scale of a named scene, as inputs/run-scene defines it.
 scene_scale() {
@@ -20,8 +18,8 @@ scene_scale() {
 short_shear() {
   local dir=$1 n=$2 scale=$3 packing=$4 kc=$5 angle=$6
   shift 6
-  local mpi=()
-  [[ $n -eq 1 ]] || mpi=(mpirun -np "$n" --allow-run-as-root)
+  local mpi
+  mapfile -t mpi < <(mpi_launcher "$n")
   rm -rf "$dir" && mkdir -p "$dir"
   (cd "$dir" && "${mpi[@]}" "$LMP" -nocite -in "$root/inputs/split-bottom/in.shear" \
     -var deckdir "$root/inputs/split-bottom" -var scale "$scale" -var speedup 4 \

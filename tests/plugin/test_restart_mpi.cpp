@@ -152,6 +152,34 @@ TEST_F(History, OneAndTwoRanksGiveTheSameForces)
   EXPECT_LT(max_rel_diff(a, b, 7, 10), 1e-8) << "torques";
 }
 
+// a cluster runs more ranks than this machine has cores: oversubscribed, 4 and 8 ranks (2 x 2 x 1
+// and 2 x 2 x 2 sub-domains, so histories cross every face) must give the serial forces, for
+// both tangential models the campaign runs
+TEST_F(History, FourAndEightRanksGiveTheSameForces)
+{
+  for (const auto &tangential : {spring, viscous}) {
+    const std::string tag = tangential == spring ? "spring" : "viscous";
+    auto serial = continued("np1-" + tag, 1, "on", "", 200, "", tangential);
+    const auto a = last_dump_frame(serial.dir / "forces.dump");
+    ASSERT_GT(a.size(), 300u);
+    for (int np : {4, 8}) {
+      // processors must precede the box that read_restart makes
+      auto parallel = run_lmp("np" + std::to_string(np) + "-" + tag,
+                              "processors 2 2 " + std::to_string(np / 4) + "\n" +
+                                  continue_deck(packing("", tangential).string(), 200),
+                              np, "", vars("on", "", tangential));
+      ASSERT_EQ(parallel.exit_code, 0) << parallel.output;
+      ASSERT_TRUE(parallel.contains(np == 4 ? "2 by 2 by 1 MPI processor grid"
+                                            : "2 by 2 by 2 MPI processor grid"))
+          << parallel.output;
+      const auto b = last_dump_frame(parallel.dir / "forces.dump");
+      EXPECT_LT(max_rel_diff(a, b, 1, 4), 1e-12) << "positions, " << np << " ranks, " << tag;
+      EXPECT_LT(max_rel_diff(a, b, 4, 7), 1e-8) << "forces, " << np << " ranks, " << tag;
+      EXPECT_LT(max_rel_diff(a, b, 7, 10), 1e-8) << "torques, " << np << " ranks, " << tag;
+    }
+  }
+}
+
 TEST_F(History, NewtonOffGivesTheSameForces)
 {
   auto on = continued("newton-on", 2, "on");

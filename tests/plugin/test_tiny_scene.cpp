@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <iostream>
 #include <map>
 #include <regex>
 
@@ -199,6 +200,60 @@ TEST_F(TinyScene, StressFieldCarriesTheWeight)
   const auto b = splitbottom::plane_balance(frames, contacts, mid.z_m, 9.81);
   EXPECT_NEAR(b.ratio(), 1.0, 0.01);
   EXPECT_GT(b.across_N, 0.9 * b.weight_N);
+}
+
+// The decks on a cluster's rank counts, oversubscribed here: a short cohesive shear of the tiny
+// scene's packing (walls moving, glued grains, floor backstop, per-contact histories crossing
+// sub-domains) on 2, 4 and 8 ranks ends where the serial run ends.
+TEST_F(TinyScene, TwoFourAndEightRanksShearLikeOne)
+{
+  fs::path packing;
+  for (const auto &e : fs::directory_iterator(fs::path(SPLITBOTTOM_TINY_SCENE_DIR) / "packings"))
+    if (e.path().extension() == ".restart") packing = e.path();
+  ASSERT_FALSE(packing.empty());
+  const fs::path work = scratch_dir("ranks");
+  auto shear = [&](int np) {
+    const fs::path out = work / ("np" + std::to_string(np));
+    const std::string cmd = "env LMP=" SPLITBOTTOM_LMP " LAMMPS_PLUGIN_PATH=" SPLITBOTTOM_PLUGIN_DIR
+                            " MPIEXEC=" SPLITBOTTOM_MPIEXEC " " SPLITBOTTOM_SOURCE_DIR
+                            "/inputs/run-scene --scene tiny --kc 20 --np " +
+                            std::to_string(np) +
+                            " --var angle=0.004 --var snapshot_every=0.004 --var restart_every=0"
+                            " --packing '" +
+                            packing.string() + "' --out '" + out.string() + "' > '" + out.string() +
+                            ".txt' 2>&1";
+    EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
+    std::vector<fs::path> dumps;
+    for (const auto &e : fs::directory_iterator(out / "tiny" / "kc20"))
+      if (e.path().filename().string().rfind("particles.", 0) == 0) dumps.push_back(e.path());
+    std::sort(dumps.begin(), dumps.end());
+    EXPECT_FALSE(dumps.empty()) << "no snapshot in " << out;
+    return dumps.empty() ? std::vector<std::vector<double>>{} : last_dump_frame(dumps.back());
+  };
+  // columns id type radius mass x y z vx vy vz omegax omegay omegaz, sorted by id
+  auto max_rel = [](const auto &a, const auto &b, std::size_t first, std::size_t last) {
+    double scale = 0.0, diff = 0.0;
+    for (std::size_t i = 0; i < std::min(a.size(), b.size()); i++)
+      for (std::size_t k = first; k < last; k++) {
+        scale = std::max(scale, std::fabs(a[i][k]));
+        diff = std::max(diff, std::fabs(a[i][k] - b[i][k]));
+      }
+    return diff / scale;
+  };
+  const auto serial = shear(1);
+  ASSERT_GT(serial.size(), 500u);
+  for (int np : {2, 4, 8}) {
+    const auto parallel = shear(np);
+    ASSERT_EQ(parallel.size(), serial.size()) << np << " ranks";
+    EXPECT_EQ(max_rel(serial, parallel, 0, 1), 0.0) << "ids, " << np << " ranks";
+    std::cout << np << " ranks against 1: positions " << max_rel(serial, parallel, 4, 7)
+              << ", velocities " << max_rel(serial, parallel, 7, 10) << ", spins "
+              << max_rel(serial, parallel, 10, 13) << "\n";
+    // the dumps hold 10 digits; round-off of the force sums grows little in a few hundred steps
+    EXPECT_LT(max_rel(serial, parallel, 4, 7), 1e-9) << "positions, " << np << " ranks";
+    EXPECT_LT(max_rel(serial, parallel, 7, 10), 1e-8) << "velocities, " << np << " ranks";
+    EXPECT_LT(max_rel(serial, parallel, 10, 13), 1e-8) << "spins, " << np << " ranks";
+  }
 }
 
 TEST(SceneDecks, BadKnobsStopBeforeRunning)

@@ -1,0 +1,40 @@
+# shellcheck shell=bash
+# Sourced by the scripts that run lmp, sbtool or mpirun: one place that finds them.
+# Needs `root` (the repository). Reads the build's tools.env (written by CMake) and sets
+#   LMP, SBTOOL                     unless already set in the environment
+#   LAMMPS_PLUGIN_PATH (exported)   unless already set
+#   mpi_launcher N                  prints the launcher words for N ranks, one per line (none for 1)
+# Missing programs are reported by need_lmp / need_sbtool, naming what to build.
+build=${SPLITBOTTOM_BUILD_DIR:-$root/build}
+if [[ -f $build/tools.env ]]; then
+  while IFS='=' read -r key value; do
+    case $key in
+      LMP) LMP=${LMP:-$value} ;;
+      SBTOOL) SBTOOL=${SBTOOL:-$value} ;;
+      PLUGIN_DIR) LAMMPS_PLUGIN_PATH=${LAMMPS_PLUGIN_PATH:-$value} ;;
+      MPIEXEC) MPIEXEC=${MPIEXEC:-$value} ;;
+    esac
+  done <"$build/tools.env"
+fi
+LMP=${LMP:-} SBTOOL=${SBTOOL:-} MPIEXEC=${MPIEXEC:-mpirun}
+export LAMMPS_PLUGIN_PATH=${LAMMPS_PLUGIN_PATH:-$build/plugins}
+
+need_lmp() {
+  [[ -n $LMP && -x $LMP ]] ||
+    { echo "$(basename "$0"): no lmp ('$LMP'): set LMP, or build the project (tools/test or tools/demo)" >&2; exit 2; }
+  ls "$LAMMPS_PLUGIN_PATH"/*plugin.so >/dev/null 2>&1 ||
+    { echo "$(basename "$0"): no plugin in LAMMPS_PLUGIN_PATH '$LAMMPS_PLUGIN_PATH'" >&2; exit 2; }
+}
+need_sbtool() {
+  [[ -n $SBTOOL && -x $SBTOOL ]] ||
+    { echo "$(basename "$0"): no sbtool ('$SBTOOL'): set SBTOOL, or build the project" >&2; exit 2; }
+}
+
+# Open MPI refuses more ranks than cores unless told, and refuses root unless told.
+mpi_launcher() {
+  local n=$1
+  [[ $n -gt 1 ]] || return 0
+  printf '%s\n' "$MPIEXEC" -np "$n"
+  [[ $n -le $(nproc) ]] || echo --oversubscribe
+  [[ $(id -u) -ne 0 ]] || echo --allow-run-as-root
+}
