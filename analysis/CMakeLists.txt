@@ -41,6 +41,7 @@ add_library(splitbottom_analysis STATIC
   src/run_parameters.cpp
   src/run_snapshots.cpp
   src/snapshot_h5.cpp
+  src/speed_accuracy.cpp
   src/stress_field.cpp
   src/strain_rate_directions.cpp
   src/sweep_table.cpp
@@ -70,6 +71,7 @@ endif()
 
 add_executable(sbtool
   tool/main.cpp
+  tool/accuracy_command.cpp
   tool/bond_command.cpp
   tool/compare_command.cpp
   tool/coarse_command.cpp

@@ -19,9 +19,10 @@
 #              (sbtool coarse; cg0 is plain bins), in place of its fix ave/chunk bins; the cost
 #              is the reference's (the snapshots come with the run)
 # Runs are resumable and shared with the campaign (the reference is its kc = 0 run). Writes
-# RESULTS/speed-accuracy.csv (cost in core seconds of the shear stage, beta, gamma, Rc and W at the
-# top and their differences from the reference), speed-accuracy.png, the analysis folders and
-# command.txt. The cheapest variant with |d beta| <= 0.1 and |d gamma| <= 0.05 is printed.
+# RESULTS/speed-accuracy.csv (sbtool accuracy: cost in core seconds of the shear stage, beta,
+# gamma, Rc and W at the top and their differences from the reference), speed-accuracy.png, the
+# analysis folders and command.txt. The cheapest variant with |d beta| <= 0.1 and
+# |d gamma| <= 0.05 is printed.
 BUILD_TARGETS="ludingplugin sbtool"
 source "$(dirname "${BASH_SOURCE[0]}")/../tools/common.sh"
 np=$(nproc)
@@ -40,7 +41,10 @@ while [[ $# -gt 0 ]]; do
 done
 mkdir -p "$runs" "$results"
 runs=$(cd "$runs" && pwd) results=$(cd "$results" && pwd)
-sbtool=$BUILD/analysis/sbtool
+root=$ROOT
+source "$root/tools/toolchain.sh"
+need_sbtool
+sbtool=$SBTOOL
 total_angle=0.5 transient=0.1
 
 # run (or find) a variant's run; prints its folder
@@ -65,11 +69,11 @@ run_variant() {
 
 ref_run=$(run_variant reference)
 folders=()
-costs=()
 for label in reference $variants; do
   skip=$transient run= how=()
   case $label in
     cg*) run=$ref_run how=(--coarse "${label#cg}") ;;
+    # a window of W rad at the end of the run: skip all but W (a knob, not a result)
     window*) run=$ref_run skip=$(awk -v w="${label#window}" -v t="$total_angle" 'BEGIN { print t - w }') ;;
     *) run=$(run_variant "$label") || { echo "speed-accuracy: $label: run failed" >&2; continue; } ;;
   esac
@@ -78,61 +82,13 @@ for label in reference $variants; do
     SBTOOL=$sbtool "$ROOT/bench/analyse-run.sh" "$run" "$dest" --skip-angle "$skip" --no-forces "${how[@]}" ||
       [[ $? -eq 1 ]] || { echo "speed-accuracy: $label: analysis failed" >&2; continue; }
   fi
-  core=$(awk -F= '$1 == "np" { n = $2 } $1 == "shear_wall_seconds" { w = $2 } END { print n * w }' "$run/scene.env")
-  case $label in
-    window*) core=$(awk -v c="$core" -v w="${label#window}" -v t="$transient" -v a="$total_angle" 'BEGIN { print c * (t + w) / a }') ;;
-  esac
-  folders+=("$label")
-  costs+=("$label=$core")
+  [[ $label == reference ]] || folders+=("$label")
 done
 
-(cd "$results" && "$sbtool" table --in "${folders[@]}" --csv table.csv >/dev/null) || true
-# columns of table.csv (sbtool table): 13 beta, 14 err, 17 gamma, 18 err, 20 Rc_top, 22 W_top,
-# 10 d, 9 Rs, last: source
-printf '%s\n' "${costs[@]}" >"$results/costs.txt"
-awk -F, -v OFS=, '
-  FNR == NR { split($0, kv, "="); cost[kv[1]] = kv[2]; next }
-  FNR == 1 { next }
-  { src = $NF; beta[src] = $13; gamma[src] = $17; shift[src] = ($9 - $20) / $10; w[src] = $22 / $10
-    order[++n] = src }
-  END {
-    r = "reference"
-    print "variant", "cost_core_s", "beta", "gamma", "Rs_minus_Rc_top_over_d", "W_top_over_d",
-          "d_beta", "d_gamma", "d_shift_over_d", "d_W_over_d", "within_0.1_0.05"
-    for (i = 1; i <= n; ++i) {
-      s = order[i]
-      if (beta[s] == "" || gamma[s] == "" || beta[r] == "") {
-        print s, cost[s], beta[s], gamma[s], "", "", "", "", "", "", "fit failed"; continue }
-      db = beta[s] - beta[r]; dg = gamma[s] - gamma[r]
-      ok = (db <= 0.1 && db >= -0.1 && dg <= 0.05 && dg >= -0.05) ? "yes" : "no"
-      printf "%s,%.0f,%.4f,%.4f,%.3f,%.3f,%.4f,%.4f,%.3f,%.3f,%s\n", s, cost[s], beta[s], gamma[s],
-        shift[s], w[s], db, dg, shift[s] - shift[r], w[s] - w[r], ok
-    }
-  }' "$results/costs.txt" "$results/table.csv" >"$results/speed-accuracy.csv"
+# the table, the cheapest variant within the tolerance and the chart: sbtool accuracy charges
+# each analysis the run its averaging needed (a window W after the transient: transient + W)
+(cd "$results" && "$sbtool" accuracy --reference reference --in "${folders[@]}" \
+  --transient "$transient" --beta-tolerance 0.1 --gamma-tolerance 0.05 \
+  --csv speed-accuracy.csv --plot speed-accuracy.png \
+  --title 'kc = 0, against the half scene at t_c/25, rotation x4, 0.4 rad averaged') || [[ $? -eq 1 ]]
 echo "bench/speed-accuracy.sh ${args[*]}" >"$results/command.txt"
-column -s, -t "$results/speed-accuracy.csv"
-best=$(awk -F, 'NR > 1 && $1 != "reference" && $11 == "yes" { if (best == "" || $2 + 0 < c) { best = $1; c = $2 + 0 } }
-  END { print best }' "$results/speed-accuracy.csv")
-echo "cheapest variant within 0.1 in beta and 0.05 in gamma of the reference: ${best:-none}"
-
-if command -v gnuplot >/dev/null; then
-  gnuplot <<GP
-set terminal pngcairo size 1200,900 enhanced font ',11'
-set output '$results/speed-accuracy.png'
-set datafile separator ','
-set logscale x
-set grid
-set xlabel 'cost of the shear [core s]'
-set key off
-set multiplot layout 2,2 title 'kc = 0, against the half scene at t_c/25, rotation x4, 0.4 rad averaged'
-set ylabel '|{/Symbol b} - {/Symbol b}_{ref}|'
-plot '$results/speed-accuracy.csv' every ::2 using 2:(abs(\$7)):1 with labels point pt 7 offset 0,1, 0.1 with lines dt 2
-set ylabel '|{/Symbol g} - {/Symbol g}_{ref}|'
-plot '$results/speed-accuracy.csv' every ::2 using 2:(abs(\$8)):1 with labels point pt 7 offset 0,1, 0.05 with lines dt 2
-set ylabel '|{/Symbol D}(R_s - R_c)| / <d> at the top'
-plot '$results/speed-accuracy.csv' every ::2 using 2:(abs(\$9)):1 with labels point pt 7 offset 0,1
-set ylabel '|{/Symbol D}W| / <d> at the top'
-plot '$results/speed-accuracy.csv' every ::2 using 2:(abs(\$10)):1 with labels point pt 7 offset 0,1
-unset multiplot
-GP
-fi

@@ -3,6 +3,8 @@
 // The sbtool subcommands. Each registers its options on the app and runs after parsing; run_*
 // returns the process exit code and lets std::exception escape for main to report.
 
+#include "splitbottom/speed_accuracy.hpp"
+
 #include <CLI/CLI.hpp>
 
 #include <cstdint>
@@ -209,5 +211,16 @@ struct CompareArgs {
 };
 CLI::App *add_compare_command(CLI::App &app, CompareArgs &args);
 int run_compare(const CompareArgs &args);
+
+struct AccuracyArgs {
+  std::string reference;
+  std::vector<std::string> variants;
+  double transient_rad = 0.1;
+  splitbottom::AccuracyTolerance tolerance;
+  std::string csv_out, plot_out, title = "cost against accuracy";
+  std::string gnuplot = "gnuplot";
+};
+CLI::App *add_accuracy_command(CLI::App &app, AccuracyArgs &args);
+int run_accuracy(const AccuracyArgs &args);
 
 } // namespace sbtool

@@ -32,6 +32,7 @@ int main(int argc, char **argv)
   sbtool::SnapshotPlotArgs snapshot_args;
   sbtool::WindowsArgs windows_args;
   sbtool::CompareArgs compare_args;
+  sbtool::AccuracyArgs accuracy_args;
   auto *convert = sbtool::add_convert_command(app, convert_args);
   auto *fields = sbtool::add_fields_command(app, fields_args);
   auto *fit = sbtool::add_fit_command(app, fit_args);
@@ -46,6 +47,7 @@ int main(int argc, char **argv)
   auto *snapshot = sbtool::add_snapshot_command(app, snapshot_args);
   auto *windows = sbtool::add_windows_command(app, windows_args);
   auto *compare = sbtool::add_compare_command(app, compare_args);
+  auto *accuracy = sbtool::add_accuracy_command(app, accuracy_args);
 
   try {
     app.parse(argc, argv);
@@ -70,6 +72,7 @@ int main(int argc, char **argv)
     if (*snapshot) return sbtool::run_snapshot(snapshot_args);
     if (*windows) return sbtool::run_windows(windows_args);
     if (*compare) return sbtool::run_compare(compare_args);
+    if (*accuracy) return sbtool::run_accuracy(accuracy_args);
   } catch (const std::exception &e) {
     fmt::print(stderr, "sbtool: error: {}\n", e.what());
     return sbtool::exit_usage;

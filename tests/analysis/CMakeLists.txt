@@ -17,6 +17,7 @@ add_executable(splitbottom_analysis_tests
   ries_fit_test.cpp
   run_info_test.cpp
   snapshot_h5_test.cpp
+  speed_accuracy_test.cpp
   stress_field_test.cpp
   sweep_table_test.cpp
   unger_fit_test.cpp

@@ -64,6 +64,49 @@ TEST_F(SbtoolCli, SynthThenFitRecoversBeta)
   EXPECT_TRUE(fs::exists(csv));
 }
 
+TEST_F(SbtoolCli, AccuracyChargesEachAnalysisItsRunAndFindsTheCheapest)
+{
+  // a reference (beta 2.5) and two variants: beta 2.55 on a 4x cheaper run, beta 2.2 cheaper still
+  auto analysis = [&](const std::string &name, const std::string &beta, int wall_s, int skipped) {
+    const auto dir = dir_ / name;
+    fs::create_directories(dir);
+    const auto profile = (dir / "profile.csv").string();
+    EXPECT_EQ(run("synth --beta " + beta + " --out '" + profile + "'").exit_code, 0);
+    EXPECT_EQ(run("fit --profile '" + profile + "' " + kGeometry + " --json '" +
+                  (dir / "fit.json").string() + "'")
+                  .exit_code,
+              0);
+    std::ofstream(dir / "scene.env")
+        << "scene=half\nkc=0\nnp=2\nangle=0.5\nshear_wall_seconds=" << wall_s << "\n";
+    std::ofstream(dir / "fields.json")
+        << R"({"rotation_rate_rad_per_s": 0.25, "blocks": {"used": )" << 25 - skipped
+        << R"(, "skipped": )" << skipped << R"(, "first_time_s": )" << 0.08 * (skipped + 1)
+        << R"(, "last_time_s": 2.0}})";
+    std::ofstream(dir / "bond.json") << R"({"global": {"status": "ok", "bond_number": 0,
+      "bond_number_error": 0.1, "mean_radius_m": 0.0011}})";
+  };
+  analysis("reference", "2.5", 400, 5);
+  analysis("dt12.5", "2.55", 100, 5);
+  analysis("tiny", "2.2", 30, 5);
+  analysis("window0.2", "2.5", 400, 15); // the last 0.2 rad of the reference's run: 0.6 of it
+  auto r =
+      run("accuracy --reference '" + path("reference") + "' --in '" + path("tiny") + "' --in '" +
+          path("dt12.5") + "' --in '" + path("window0.2") + "' --csv '" + path("sa.csv") + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_CONTAINS(r.output, "of the reference: dt12.5");
+  std::ifstream in(path("sa.csv"));
+  const std::string csv((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_CONTAINS(csv, "\nreference,800,");
+  EXPECT_CONTAINS(csv, "\ndt12.5,200,");
+  EXPECT_CONTAINS(csv, "\nwindow0.2,480,");
+  EXPECT_CONTAINS(csv, ",no\n"); // tiny
+  // a variant without its fields.json is named
+  fs::remove(dir_ / "tiny" / "fields.json");
+  r = run("accuracy --reference '" + path("reference") + "' --in '" + path("tiny") + "'");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_CONTAINS(r.output, "tiny/fields.json: cannot open");
+}
+
 TEST_F(SbtoolCli, TableCollectsFittedRuns)
 {
   // two "runs" of a sweep: synthetic profiles with beta 2.5 and 2.2, fitted by sbtool fit
