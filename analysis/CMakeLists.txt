@@ -27,11 +27,13 @@ add_library(splitbottom_analysis STATIC
   src/erf_profile_fit.cpp
   src/fields_report.cpp
   src/filling_height.cpp
+  src/floor_squeeze.cpp
   src/force_pdf.cpp
   src/force_report.cpp
   src/force_statistics.cpp
   src/fit_result.cpp
   src/least_squares.cpp
+  src/loop_timing.cpp
   src/measure_status.cpp
   src/plane_balance.cpp
   src/profile.cpp
@@ -41,10 +43,12 @@ add_library(splitbottom_analysis STATIC
   src/run_parameters.cpp
   src/run_snapshots.cpp
   src/snapshot_h5.cpp
+  src/stability_map.cpp
   src/speed_accuracy.cpp
   src/stress_field.cpp
   src/strain_rate_directions.cpp
   src/sweep_table.cpp
+  src/thermo_log.cpp
   src/synthetic_profile.cpp
   src/unger_fit.cpp
   src/variant_comparison.cpp
@@ -79,13 +83,16 @@ add_executable(sbtool
   tool/convert_command.cpp
   tool/fields_command.cpp
   tool/fit_command.cpp
+  tool/floor_command.cpp
   tool/forces_command.cpp
   tool/gnuplot.cpp
   tool/plot_command.cpp
   tool/snapshot_command.cpp
+  tool/stability_command.cpp
   tool/stress_command.cpp
   tool/synth_command.cpp
   tool/table_command.cpp
+  tool/timing_command.cpp
   tool/windows_command.cpp
 )
 target_link_libraries(sbtool PRIVATE splitbottom_analysis CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)

@@ -22,37 +22,43 @@ while [[ $# -gt 0 ]]; do
 done
 source "$root/tools/toolchain.sh"
 need_lmp
+need_sbtool
 mapfile -t mpi < <(mpi_launcher "$np")
 mkdir -p "$out"
 
 if [[ ! -f $out/packing.data ]]; then
   echo "making the packing (once)" >&2
-  (cd "$out" && "$LMP" -nocite -log packing.log -in "$here/packing.lmp" -var out packing.data.part >/dev/null)
+  (cd "$out" && "$LMP" -nocite -log packing.log -in "$here/packing.lmp" -var out packing.data.part \
+    -var deckdir "$root/inputs/split-bottom" >/dev/null)
   mv "$out/packing.data.part" "$out/packing.data"
 fi
 
-tail_args="damping velocity tangential linear_history 28.57 0.25 0.01"
-viscous_args="damping velocity tangential linear_nohistory 0.25 0.01"
+# The coefficients come from the decks' parameters.lmp (k1, gamma_n, kt = 2/7 k1, gamma_t/gamma_n,
+# mu), included by the bench deck; only kp and kc are the benchmark's own. \$ escapes them from bash.
+tail_args='damping velocity tangential linear_history ${kt} ${xgammat} ${mu}'
+viscous_args='damping velocity tangential linear_nohistory ${xgammat} ${mu}'
+law='${k1} ${gamma_n}'
 # name -> "pair_style line | pair_coeff line"; luding runs the plugin's specialised kernel unless
 # "fast no" keeps pair granular's generic path. gran/hooke/history is LAMMPS's classic granular
-# kernel, the peer to beat: kn = 100 N/m, kt = 2/7 kn, its damping per unit effective mass set
-# to 0.002 kg/s over the effective mass of two mean grains (5.6e-6 kg), as the others'.
+# kernel, the peer to beat: kn = k1, kt = 2/7 kn, its damping per unit effective mass set to gamma_n
+# over the effective mass of two mean grains (5.6e-6 kg), as the others', half of it tangentially.
 declare -A models=(
-  [hooke]="granular | * * hooke 100 0.002 $tail_args"
-  [gran_hooke_history]="gran/hooke/history 100 28.57 357 178 0.01 1 | * *"
-  [luding_kc0_generic]="granular fast no | * * luding 100 0.002 110 0 0.05 $tail_args"
-  [luding_kc0]="granular | * * luding 100 0.002 110 0 0.05 $tail_args"
-  [luding_kc50_generic]="granular fast no | * * luding 100 0.002 110 50 0.05 $tail_args"
-  [luding_kc50]="granular | * * luding 100 0.002 110 50 0.05 $tail_args"
-  [paper_kc50_generic]="granular fast no | * * luding/fn 100 0.002 500 50 0.05 $viscous_args"
-  [paper_kc50]="granular | * * luding/fn 100 0.002 500 50 0.05 $viscous_args"
-  [jkr]="granular | * * jkr 1e5 0.002 0.3 0.05 $tail_args"
+  [hooke]="granular | * * hooke $law $tail_args"
+  [gran_hooke_history]='gran/hooke/history ${k1} ${kt} $(v_gamma_n/5.6e-6) $(v_gamma_n/11.2e-6) ${mu} 1 | * *'
+  [luding_kc0_generic]="granular fast no | * * luding $law 110 0 \${phi_f} $tail_args"
+  [luding_kc0]="granular | * * luding $law 110 0 \${phi_f} $tail_args"
+  [luding_kc50_generic]="granular fast no | * * luding $law 110 50 \${phi_f} $tail_args"
+  [luding_kc50]="granular | * * luding $law 110 50 \${phi_f} $tail_args"
+  [paper_kc50_generic]="granular fast no | * * luding/fn $law 500 50 \${phi_f} $viscous_args"
+  [paper_kc50]="granular | * * luding/fn $law 500 50 \${phi_f} $viscous_args"
+  [jkr]="granular | * * jkr 1e5 \${gamma_n} 0.3 0.05 $tail_args"
 )
 order=(hooke gran_hooke_history luding_kc0_generic luding_kc0 luding_kc50_generic luding_kc50
   paper_kc50_generic paper_kc50 jkr)
 
-run_model() {
+run_model() { # name spec round
   cat >"$out/in.bench" <<DECK
+include $root/inputs/split-bottom/parameters.lmp
 units si
 atom_style sphere
 atom_modify map array
@@ -68,28 +74,20 @@ thermo 0
 run 10
 run $steps
 DECK
-  (cd "$out" && "${mpi[@]}" "$LMP" -nocite -log "log.$1" -in in.bench >/dev/null)
-  local natoms pair
-  natoms=$(awk '/^Loop time/ {n=$(NF-1)} END {print n}' "$out/log.$1")
-  pair=$(awk '/^Pair  *\|/ {t=$5} END {print t}' "$out/log.$1")    # avg over ranks, last run
-  awk -v t="$pair" -v n="$natoms" -v s="$steps" -v p="$np" 'BEGIN {printf "%.6g\n", t*p/(n*s)*1e6}'
+  (cd "$out" && "${mpi[@]}" "$LMP" -nocite -log "log.$1.$3" -in in.bench >/dev/null)
 }
 
-declare -A samples
+logs=()
 for ((r = 1; r <= rounds; r++)); do
-  for m in "${order[@]}"; do samples[$m]+="$(run_model "$m" "${models[$m]}") "; done
+  for m in "${order[@]}"; do
+    run_model "$m" "${models[$m]}" "$r"
+    logs+=(--log "$m=$out/log.$m.$r")
+  done
 done
-median() { tr ' ' '\n' | sed '/^$/d' | sort -g | awk '{a[NR]=$1} END {print a[int((NR+1)/2)]}'; }
-ref=$(echo "${samples[hooke]}" | median)
-natoms=$(awk '/^Loop time/ {n=$(NF-1)} END {print n}' "$out/log.hooke")
 mkdir -p "$here/results"
 {
-  echo "# contact model cost on a settled packing of $natoms grains, $np rank(s), $steps steps,"
-  echo "# median of $rounds interleaved rounds; pair time in core-microseconds per atom-step"
+  echo "# contact model cost on a settled packing, $np rank(s), $steps steps, $rounds interleaved"
+  echo "# rounds: the pair time of the last run (sbtool timing --section Pair)"
   echo "# command: bench/contact-models.sh --np $np --steps $steps --rounds $rounds"
-  printf '%-20s %12s %10s   %s\n' model us/atom-step vs_hooke samples
-  for m in "${order[@]}"; do
-    med=$(echo "${samples[$m]}" | median)
-    printf '%-20s %12.4g %10.3f   %s\n' "$m" "$med" "$(awk -v a="$med" -v b="$ref" 'BEGIN {print a/b}')" "${samples[$m]}"
-  done
+  "$SBTOOL" timing --section Pair --reference hooke "${logs[@]}"
 } | tee "$here/results/contact-models-np$np.txt"

@@ -60,7 +60,8 @@ fi
 
 if [[ ! -f $out/packing.data ]]; then
   echo "making the packing (once)" >&2
-  (cd "$out" && "$LMP" -nocite -log packing.log -in "$here/packing.lmp" -var out packing.data.part >/dev/null)
+  (cd "$out" && "$LMP" -nocite -log packing.log -in "$here/packing.lmp" -var out packing.data.part \
+    -var deckdir "$root/inputs/split-bottom" >/dev/null)
   mv "$out/packing.data.part" "$out/packing.data"
 fi
 

@@ -12,6 +12,7 @@ set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 root=$(cd "$here/.." && pwd)
 source "$here/shear-lib.sh"
+need_sbtool
 scene=half kc=0 angle=0.05 rounds=2 ranks="1 2" packings=$root/out/campaign
 while [[ $# -gt 0 ]]; do
   case $1 in
@@ -25,29 +26,21 @@ packing=$("$root/inputs/run-scene" --scene "$scene" --out "$packings" --fill-onl
 work=$root/out/mpi-speedup
 mkdir -p "$work"
 
-declare -A times
+logs=()
 for round in $(seq 1 "$rounds"); do
   for n in $ranks; do
     dir=$work/$scene-np$n-round$round
     short_shear "$dir" "$n" "$scale" "$packing" "$kc" "$angle" ||
       { tail -n 5 "$dir/screen.txt" >&2; echo "mpi-speedup: the run on $n ranks failed" >&2; exit 1; }
-    t=$(sed -n 's/^Loop time of \([0-9.eE+-]*\) on .*/\1/p' "$dir/screen.txt" | tail -n 1)
-    echo "round $round, $n rank(s): loop $t s" >&2
-    times[$n]+="$t "
+    logs+=(--log "np$n=$dir/screen.txt")
   done
 done
-median() { tr ' ' '\n' | sed '/^$/d' | sort -g | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'; }
 first=${ranks%% *}
-base=$(echo "${times[$first]}" | median)
 report=$root/bench/results/mpi-speedup-$scene.txt
+# speed-up: the first rank count's loop time over each one's; vs_ref: the cost in core time
+# (1 / efficiency); the breakdown shows where the parallel cost goes (Comm, Modify)
 {
   echo "# bench/mpi-speedup.sh --scene $scene --kc $kc --angle $angle --rounds $rounds --ranks \"$ranks\""
-  echo "# $(grep -m1 '^GRAINS' "$work/$scene-np$first-round1/screen.txt"), $(grep -m1 -o '[0-9]* steps for' "$work/$scene-np$first-round1/screen.txt")"
-  printf '%6s %14s %24s %10s %11s\n' ranks "median loop s" "all rounds s" speed-up efficiency
-  for n in $ranks; do
-    m=$(echo "${times[$n]}" | median)
-    printf '%6s %14s %24s %10s %11s\n' "$n" "$m" "$(echo ${times[$n]} | tr ' ' ',')" \
-      "$(awk -v a="$base" -v b="$m" 'BEGIN { printf "%.2f", a / b }')" \
-      "$(awk -v a="$base" -v b="$m" -v n="$n" -v f="$first" 'BEGIN { printf "%.2f", a / b * f / n }')"
-  done
+  echo "# $(grep -m1 '^GRAINS' "$work/$scene-np$first-round1/screen.txt")"
+  "$SBTOOL" timing --reference "np$first" --breakdown "${logs[@]}"
 } | tee "$report"

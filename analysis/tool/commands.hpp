@@ -223,4 +223,29 @@ struct AccuracyArgs {
 CLI::App *add_accuracy_command(CLI::App &app, AccuracyArgs &args);
 int run_accuracy(const AccuracyArgs &args);
 
+struct FloorArgs {
+  std::vector<std::string> runs;
+  double threshold_over_radius = 0.1;
+  std::string out;
+};
+CLI::App *add_floor_command(CLI::App &app, FloorArgs &args);
+int run_floor(const FloorArgs &args);
+
+struct StabilityArgs {
+  std::vector<std::string> screens;
+  double blowup = 10.0;
+  std::string out;
+};
+CLI::App *add_stability_command(CLI::App &app, StabilityArgs &args);
+int run_stability(const StabilityArgs &args);
+
+struct TimingArgs {
+  std::vector<std::string> logs; // LABEL=FILE
+  std::string section, reference, out;
+  std::size_t run = 0; // 0: the last run of each log
+  bool breakdown = false;
+};
+CLI::App *add_timing_command(CLI::App &app, TimingArgs &args);
+int run_timing(const TimingArgs &args);
+
 } // namespace sbtool

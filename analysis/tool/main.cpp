@@ -33,6 +33,9 @@ int main(int argc, char **argv)
   sbtool::WindowsArgs windows_args;
   sbtool::CompareArgs compare_args;
   sbtool::AccuracyArgs accuracy_args;
+  sbtool::FloorArgs floor_args;
+  sbtool::StabilityArgs stability_args;
+  sbtool::TimingArgs timing_args;
   auto *convert = sbtool::add_convert_command(app, convert_args);
   auto *fields = sbtool::add_fields_command(app, fields_args);
   auto *fit = sbtool::add_fit_command(app, fit_args);
@@ -48,6 +51,9 @@ int main(int argc, char **argv)
   auto *windows = sbtool::add_windows_command(app, windows_args);
   auto *compare = sbtool::add_compare_command(app, compare_args);
   auto *accuracy = sbtool::add_accuracy_command(app, accuracy_args);
+  auto *floor = sbtool::add_floor_command(app, floor_args);
+  auto *stability = sbtool::add_stability_command(app, stability_args);
+  auto *timing = sbtool::add_timing_command(app, timing_args);
 
   try {
     app.parse(argc, argv);
@@ -73,6 +79,9 @@ int main(int argc, char **argv)
     if (*windows) return sbtool::run_windows(windows_args);
     if (*compare) return sbtool::run_compare(compare_args);
     if (*accuracy) return sbtool::run_accuracy(accuracy_args);
+    if (*floor) return sbtool::run_floor(floor_args);
+    if (*stability) return sbtool::run_stability(stability_args);
+    if (*timing) return sbtool::run_timing(timing_args);
   } catch (const std::exception &e) {
     fmt::print(stderr, "sbtool: error: {}\n", e.what());
     return sbtool::exit_usage;

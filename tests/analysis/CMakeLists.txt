@@ -11,13 +11,16 @@ add_executable(splitbottom_analysis_tests
   dump_io_test.cpp
   erf_profile_fit_test.cpp
   filling_height_test.cpp
+  floor_squeeze_test.cpp
   force_statistics_test.cpp
+  loop_timing_test.cpp
   plane_balance_test.cpp
   profile_io_test.cpp
   ries_fit_test.cpp
   run_info_test.cpp
   snapshot_h5_test.cpp
   speed_accuracy_test.cpp
+  stability_map_test.cpp
   stress_field_test.cpp
   sweep_table_test.cpp
   unger_fit_test.cpp

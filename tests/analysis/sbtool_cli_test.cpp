@@ -107,6 +107,33 @@ TEST_F(SbtoolCli, AccuracyChargesEachAnalysisItsRunAndFindsTheCheapest)
   EXPECT_CONTAINS(r.output, "tiny/fields.json: cannot open");
 }
 
+TEST_F(SbtoolCli, TimingSetsLabelsAgainstTheReference)
+{
+  // two rounds of "fast" (median pair 0.5 s) against one of "slow" (1 s), 2 ranks, 1000 atoms,
+  // 100 steps: 1e4 and 5e3 core-us over 1e5 atom-steps
+  auto log = [&](const std::string &name, double pair_s) {
+    std::ofstream(dir_ / name) << "Loop time of " << 2 * pair_s
+                               << " on 2 procs for 100 steps with 1000 atoms\n\nSection |  min "
+                                  "time  |  avg time  |  max time  |%varavg| %total\n"
+                               << "Pair    | 0 | " << pair_s << " | 0 | 0 | 50\n";
+    return name;
+  };
+  auto r = run("timing --section Pair --log slow=" + path(log("slow.log", 1.0)) +
+               " --log fast=" + path(log("fast1.log", 0.4)) +
+               " --log fast=" + path(log("fast2.log", 0.6)) + " --out " + path("timing.txt"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_CONTAINS(
+      r.output,
+      "slow                       2      1000         100            20    1.000     1.000");
+  EXPECT_CONTAINS(
+      r.output,
+      "fast                       2      1000         100            10    0.500     2.000");
+  r = run("timing --log slow=" + path("slow.log") + " --section Kspace");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_CONTAINS(r.output, "no section 'Kspace'");
+  EXPECT_EQ(run("timing --log " + path("slow.log")).exit_code, 2); // no label
+}
+
 TEST_F(SbtoolCli, TableCollectsFittedRuns)
 {
   // two "runs" of a sweep: synthetic profiles with beta 2.5 and 2.2, fitted by sbtool fit
