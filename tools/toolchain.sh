@@ -30,11 +30,16 @@ need_sbtool() {
     { echo "$(basename "$0"): no sbtool ('$SBTOOL'): set SBTOOL, or build the project" >&2; exit 2; }
 }
 
-# Open MPI refuses more ranks than cores unless told, and refuses root unless told.
+# `-n` is understood by mpirun, mpiexec and srun (MPIEXEC=srun inside a Slurm job). Open MPI's
+# mpirun refuses more ranks than cores unless told (outside a batch allocation), and root.
 mpi_launcher() {
   local n=$1
   [[ $n -gt 1 ]] || return 0
-  printf '%s\n' "$MPIEXEC" -np "$n"
-  [[ $n -le $(nproc) ]] || echo --oversubscribe
-  [[ $(id -u) -ne 0 ]] || echo --allow-run-as-root
+  printf '%s\n' "$MPIEXEC" -n "$n"
+  case ${MPIEXEC##*/} in
+    mpirun | mpiexec | orterun)
+      [[ -n ${SLURM_JOB_ID:-} || $n -le $(nproc) ]] || echo --oversubscribe
+      [[ $(id -u) -ne 0 ]] || echo --allow-run-as-root
+      ;;
+  esac
 }

@@ -113,6 +113,20 @@ TEST_F(TinyScene, GlueAndMobileGrainsBehave)
   EXPECT_GT(rotating, 100);
 }
 
+// The deck's time step comes from its own t_c (parameters.lmp: the smallest radius the fill can
+// make); the plugin computes t_c again from the lightest grain present and the same law. They must
+// agree: the plugin's t_c is at least the deck's (no grain is lighter than the lightest possible)
+// and within a few per cent of it (the fill's smallest grain is close to a_min).
+TEST_F(TinyScene, DeckAndPluginAgreeOnTheCollisionTime)
+{
+  const std::string log = screen();
+  const double deck = number_after(log, "dt = [0-9.eE+-]+ s \\(t_c/"),
+               plugin = number_after(log, "dt = t_c/");
+  ASSERT_TRUE(std::isfinite(deck) && std::isfinite(plugin)) << log;
+  EXPECT_GE(plugin, deck * (1 - 1e-9));
+  EXPECT_LT(plugin, deck * 1.05);
+}
+
 TEST_F(TinyScene, SurfaceSpinsUpAcrossTheSplit)
 {
   const std::string log = screen();
@@ -212,16 +226,15 @@ TEST_F(TinyScene, TwoFourAndEightRanksShearLikeOne)
     if (e.path().extension() == ".restart") packing = e.path();
   ASSERT_FALSE(packing.empty());
   const fs::path work = scratch_dir("ranks");
-  auto shear = [&](int np) {
-    const fs::path out = work / ("np" + std::to_string(np));
+  auto shear = [&](int np, const std::string &knobs = "") {
+    const fs::path out = work / ("np" + std::to_string(np) + (knobs.empty() ? "" : "-balanced"));
     const std::string cmd = "env LMP=" SPLITBOTTOM_LMP " LAMMPS_PLUGIN_PATH=" SPLITBOTTOM_PLUGIN_DIR
                             " MPIEXEC=" SPLITBOTTOM_MPIEXEC " " SPLITBOTTOM_SOURCE_DIR
                             "/inputs/run-scene --scene tiny --kc 20 --np " +
                             std::to_string(np) +
-                            " --var angle=0.004 --var snapshot_every=0.004 --var restart_every=0"
-                            " --packing '" +
-                            packing.string() + "' --out '" + out.string() + "' > '" + out.string() +
-                            ".txt' 2>&1";
+                            " --var angle=0.004 --var snapshot_every=0.004 --var restart_every=0 " +
+                            knobs + " --packing '" + packing.string() + "' --out '" + out.string() +
+                            "' > '" + out.string() + ".txt' 2>&1";
     EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
     std::vector<fs::path> dumps;
     for (const auto &e : fs::directory_iterator(out / "tiny" / "kc20"))
@@ -242,17 +255,20 @@ TEST_F(TinyScene, TwoFourAndEightRanksShearLikeOne)
   };
   const auto serial = shear(1);
   ASSERT_GT(serial.size(), 500u);
-  for (int np : {2, 4, 8}) {
-    const auto parallel = shear(np);
-    ASSERT_EQ(parallel.size(), serial.size()) << np << " ranks";
-    EXPECT_EQ(max_rel(serial, parallel, 0, 1), 0.0) << "ids, " << np << " ranks";
-    std::cout << np << " ranks against 1: positions " << max_rel(serial, parallel, 4, 7)
+  // 9: 8 ranks whose grid cuts are shifted to balance the atoms every 100 steps
+  for (int run : {2, 4, 8, 9}) {
+    const int np = std::min(run, 8);
+    const auto parallel = shear(np, run == 9 ? "--var balance=100" : "");
+    const std::string ranks = std::to_string(np) + (run == 9 ? " balanced ranks" : " ranks");
+    ASSERT_EQ(parallel.size(), serial.size()) << ranks;
+    EXPECT_EQ(max_rel(serial, parallel, 0, 1), 0.0) << "ids, " << ranks;
+    std::cout << ranks << " against 1: positions " << max_rel(serial, parallel, 4, 7)
               << ", velocities " << max_rel(serial, parallel, 7, 10) << ", spins "
               << max_rel(serial, parallel, 10, 13) << "\n";
     // the dumps hold 10 digits; round-off of the force sums grows little in a few hundred steps
-    EXPECT_LT(max_rel(serial, parallel, 4, 7), 1e-9) << "positions, " << np << " ranks";
-    EXPECT_LT(max_rel(serial, parallel, 7, 10), 1e-8) << "velocities, " << np << " ranks";
-    EXPECT_LT(max_rel(serial, parallel, 10, 13), 1e-8) << "spins, " << np << " ranks";
+    EXPECT_LT(max_rel(serial, parallel, 4, 7), 1e-9) << "positions, " << ranks;
+    EXPECT_LT(max_rel(serial, parallel, 7, 10), 1e-8) << "velocities, " << ranks;
+    EXPECT_LT(max_rel(serial, parallel, 10, 13), 1e-8) << "spins, " << ranks;
   }
 }
 
