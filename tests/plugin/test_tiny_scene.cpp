@@ -227,7 +227,7 @@ TEST_F(TinyScene, TwoFourAndEightRanksShearLikeOne)
   ASSERT_FALSE(packing.empty());
   const fs::path work = scratch_dir("ranks");
   auto shear = [&](int np, const std::string &knobs = "") {
-    const fs::path out = work / ("np" + std::to_string(np) + (knobs.empty() ? "" : "-balanced"));
+    const fs::path out = work / ("np" + std::to_string(np) + "-" + std::to_string(knobs.size()));
     const std::string cmd = "env LMP=" SPLITBOTTOM_LMP " LAMMPS_PLUGIN_PATH=" SPLITBOTTOM_PLUGIN_DIR
                             " MPIEXEC=" SPLITBOTTOM_MPIEXEC " " SPLITBOTTOM_SOURCE_DIR
                             "/inputs/run-scene --scene tiny --kc 20 --np " +
@@ -255,11 +255,16 @@ TEST_F(TinyScene, TwoFourAndEightRanksShearLikeOne)
   };
   const auto serial = shear(1);
   ASSERT_GT(serial.size(), 500u);
-  // 9: 8 ranks whose grid cuts are shifted to balance the atoms every 100 steps
-  for (int run : {2, 4, 8, 9}) {
+  // 9: 8 ranks whose grid cuts are shifted to balance the atoms every 100 steps; 10: 8 slabs
+  // balanced so
+  for (int run : {2, 4, 8, 9, 10}) {
     const int np = std::min(run, 8);
-    const auto parallel = shear(np, run == 9 ? "--var balance=100" : "");
-    const std::string ranks = std::to_string(np) + (run == 9 ? " balanced ranks" : " ranks");
+    const auto parallel = shear(np, run == 9    ? "--var balance=100"
+                                    : run == 10 ? "--var balance=100 --var decomposition=slabs"
+                                                : "");
+    const std::string ranks = std::to_string(np) + (run == 9    ? " balanced ranks"
+                                                    : run == 10 ? " balanced slabs"
+                                                                : " ranks");
     ASSERT_EQ(parallel.size(), serial.size()) << ranks;
     EXPECT_EQ(max_rel(serial, parallel, 0, 1), 0.0) << "ids, " << ranks;
     std::cout << ranks << " against 1: positions " << max_rel(serial, parallel, 4, 7)
