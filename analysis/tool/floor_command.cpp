@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <filesystem>
 
 namespace fs = std::filesystem;
@@ -31,24 +32,28 @@ CLI::App *add_floor_command(CLI::App &app, FloorArgs &args)
 
 int run_floor(const FloorArgs &args)
 {
-  std::string table = fmt::format("{:<22} {:>8} {:>7} {:>9} {:>14} {:>12}\n", "run", "step",
+  // each run named as given (without a trailing slash), the column as wide as the longest
+  std::vector<std::string> names;
+  std::size_t width = 22;
+  for (auto name : args.runs) {
+    while (name.size() > 1 && name.back() == '/') name.pop_back();
+    width = std::max(width, name.size());
+    names.push_back(name);
+  }
+  std::string table = fmt::format("{:<{}} {:>8} {:>7} {:>9} {:>14} {:>12}\n", "run", width, "step",
                                   "n_sunk", "deepest", "r_min-Rs_mm", "r_max-Rs_mm");
-  for (const auto &run : args.runs) {
-    const auto info = splitbottom::read_run_info(run);
-    const splitbottom::RunSnapshots snapshots(run);
-    fs::path p = fs::absolute(run).lexically_normal();
-    if (p.filename().empty()) p = p.parent_path(); // a trailing slash
-    const std::string leaf = fs::is_directory(p) ? p.filename().string() : p.stem().string();
-    const std::string name = info.scene.empty() ? leaf : info.scene + "/" + leaf;
+  for (std::size_t k = 0; k < args.runs.size(); ++k) {
+    const auto info = splitbottom::read_run_info(args.runs[k]);
+    const splitbottom::RunSnapshots snapshots(args.runs[k]);
     for (const auto step : snapshots.particle_steps()) {
       const auto s = splitbottom::floor_squeeze(snapshots.particles(step), info.cell.split_radius_m,
                                                 args.threshold_over_radius);
       auto mm = [](const std::optional<double> &v) {
         return v ? fmt::format("{:.1f}", 1e3 * *v) : std::string("-");
       };
-      table += fmt::format("{:<22} {:>8} {:>7} {:>9.3f} {:>14} {:>12}\n", name, s.timestep, s.sunk,
-                           s.deepest_overlap_over_radius, mm(s.r_min_minus_split_m),
-                           mm(s.r_max_minus_split_m));
+      table += fmt::format("{:<{}} {:>8} {:>7} {:>9.3f} {:>14} {:>12}\n", names[k], width,
+                           s.timestep, s.sunk, s.deepest_overlap_over_radius,
+                           mm(s.r_min_minus_split_m), mm(s.r_max_minus_split_m));
     }
   }
   fmt::print("{}", table);

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -340,19 +341,21 @@ TEST_F(SbtoolCli, FloorCountsGrainsPressedIntoTheFloor)
   // a block whose bottom layer (25 grains) sits half a radius deep, from 1 mm outside the split
   const double Rs = 0.085, x0 = Rs + 1e-3, s = 2 * kA - kDelta;
   write_block_run(dir_ / "run", x0, 0.5 * kA);
-  auto r = run("floor --run '" + path("run") + "' --out '" + path("floor.txt") + "'");
+  auto r = run("floor --run '" + path("run") + "/' --out '" + path("floor.txt") + "'");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const double r_max = std::hypot(x0 + 4 * s, 4 * s) - Rs;
-  char row[160];
-  std::snprintf(row, sizeof row, "%-22s %8d %7d %9.3f %14.1f %12.1f", "tiny/run", 1000, 25, 0.5,
-                1.0, 1e3 * r_max);
+  char row[400];
+  const std::string name = path("run");
+  const int width = std::max<int>(22, static_cast<int>(name.size()));
+  std::snprintf(row, sizeof row, "%-*s %8d %7d %9.3f %14.1f %12.1f", width, name.c_str(), 1000, 25,
+                0.5, 1.0, 1e3 * r_max);
   EXPECT_CONTAINS(r.output, row);
   std::ifstream in(path("floor.txt"));
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   EXPECT_CONTAINS(text, row);
   // past 0.6 of a radius none count
   r = run("floor --run '" + path("run") + "' --threshold 0.6");
-  std::snprintf(row, sizeof row, "%-22s %8d %7d %9.3f", "tiny/run", 1000, 0, 0.5);
+  std::snprintf(row, sizeof row, "%-*s %8d %7d %9.3f", width, name.c_str(), 1000, 0, 0.5);
   EXPECT_CONTAINS(r.output, row);
   r = run("floor --run '" + path("run") + "' --threshold 1.5");
   EXPECT_EQ(r.exit_code, 2) << r.output;
