@@ -92,5 +92,6 @@ if [[ ${#refs[@]} -ge 4 ]]; then
   for d in "$results"/*/kc*/; do "$sbtool" windows --run "$runs/$(basename "$(dirname "$d")")/half/$(basename "$d")" \
     --csv "$d/windows.csv" >"$d/windows.txt" 2>&1 || true; done
 fi
-echo "bench/screening.sh --runs $(realpath --relative-to="$root" "$runs") --np $np${only:+ --only \"$only\"}" >"$results/command.txt"
+# the command that regenerates the whole study (finished runs are kept, so it only fills gaps)
+echo "bench/screening.sh --runs $(realpath --relative-to="$root" "$runs") --np $np" >"$results/command.txt"
 exit "$failed"
