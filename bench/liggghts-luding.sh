@@ -1,41 +1,58 @@
 #!/usr/bin/env bash
-# Cost of LIGGGHTS's own Luding (hysteretic) normal model against our LAMMPS plugin, on one settled
-# packing, as ratios measured side by side.
+# Cost of LIGGGHTS's own Luding normal model against our LAMMPS plugin, on one settled packing,
+# as ratios measured side by side.
 #
-#   bench/liggghts-luding.sh [--steps N] [--rounds N] [--kc 0|50] [--out DIR]
+#   bench/liggghts-luding.sh [--steps N] [--rounds N] [--kc 0|50] [--np N] [--out DIR]
 #
-# Serial only (1 rank). The packing is held still (no integrator), as in bench/contact-models.sh:
-# every model evaluates the same contacts each step, so the pair time per atom-step compares the
-# force kernels (and each code's pair loop) alone. Rounds interleave
+# The packing is held still (no integrator), as in bench/contact-models.sh: every model evaluates
+# the same contacts each step, so the pair time per atom-step compares the force kernels (and each
+# code's pair loop) alone. Rounds interleave
 #   lammps_hooke     pair_style granular hooke (the reference of contact-models.sh)
-#   lammps_luding    pair_style granular luding, the plugin's default (specialised) kernel
-#   liggghts_hooke   LIGGGHTS pair gran model hooke/stiffness tangential history (same constants
-#                    as lammps_hooke: this separates LIGGGHTS's pair loop from its Luding kernel)
-#   liggghts_luding  LIGGGHTS pair gran model hooke/hysteresis tangential history
-# and the median round counts. Writes bench/results/liggghts-luding-np<N>[-kc<kc>].txt.
+#   lammps_luding    pair_style granular luding k1 gamma_n kp kc phi_f, the plugin's default
+#                    (specialised) kernel, friction limit mu |f_n + kc delta|
+#   liggghts_hooke   LIGGGHTS pair gran model hooke/stiffness tangential history absolute_damping on
+#                    (the constants of lammps_hooke exactly: separates LIGGGHTS's pair loop from
+#                    its Luding kernel)
+#   liggghts_luding  LIGGGHTS pair gran model luding tangential tan_luding limitForce off
+# and the median round counts (sbtool timing --section Pair). Writes
+# bench/results/liggghts-luding-np<N>[-kc<kc>].txt. The coefficients are the decks'
+# (inputs/split-bottom/parameters.lmp: k1, gamma_n, kt = 2/7 k1, gamma_t/gamma_n, mu, phi_f, grains)
+# with the benchmark's kp = 110 N/m and kc = --kc.
 #
-# LIGGGHTS 3.8 (Debian package "liggghts", executable /usr/bin/liggghts) has no model called
-# "luding": Luding's hysteretic spring is "model hooke/hysteresis" (src/normal_model_hooke_hysteresis.h),
-# built on "model hooke" (src/normal_model_hooke.h). Its parameters:
-#   kn      = 16/15 sqrt(reff) Yeff (15 meff v^2 / (16 sqrt(reff) Yeff))^(1/5)   (per contact!)
-#             Yeff = Y / (2 (1 - nu^2)) for equal types, v = characteristicVelocity
-#   k2Max   = kn * coefficientMaxElasticStiffness   (our kp = k1 * that: 1.1)
-#   kc      = kn * coefficientAdhesionStiffness     (our kc = k1 * that: 0 or 0.5)
-#   phiF    = coefficientPlasticityDepth            (deltaMaxLim = k2Max/(k2Max-kn) * phiF * 2 reff)
-# (registry keys kn2kcMax, kn2kc, phiF in the source; the fix property/global names are those of
-# src/global_properties.cpp, which the Debian library libliggghts.so.3 also contains)
-#   gamman  = sqrt(4 meff kn / (1 + (pi/ln e)^2)),  e = coefficientRestitution
-#   kt = kn, gammat = gamman (tangential_damping on, the default), Coulomb limit coefficientFriction.
-# So kn and gamman depend on each contact's reduced radius and mass: the constants below are chosen
-# so that a contact between two grains of the mean diameter (2.2 mm, 2000 kg/m^3) gets exactly
-# k1 = 100 N/m and gamma_n = 0.002 kg/s; other pairs differ (kn ~ reff^0.4 meff^0.2). kt is kn,
-# not 28.57 N/m, and gammat is gamman, not 0.25 gamman: LIGGGHTS offers no knob for these in
-# hooke/hysteresis. None of this changes the work per contact, which is what is measured here.
-# Y comes out ~5e5 Pa, below LIGGGHTS's SI sanity floor (5e6), hence "soft_particles yes".
+# LIGGGHTS 3.8 (Debian package "liggghts", /usr/bin/liggghts, libliggghts.so.3) has Luding's law
+# as "model luding" (src/normal_model_luding.h), with a matching "tangential tan_luding" (both by
+# R. Mohanty). Their fix property/global names (peratomtypepair), and ours:
+#   LoadingStiffness              k1 [N/m]; also LIGGGHTS's kn and kt base (sidata.kn = kt = k1)
+#   UnloadingStiffness            kp / k1 (a ratio, despite the name): k2Max = k1 * that
+#   coefficientAdhesionStiffness  kc / k1: kc = k1 * that
+#   coefficientPlasticityDepth    phi_f: delta* = kp/(kp - k1) phi_f 2 reff, as ours (a12 = 2 Reff)
+#   pullOffForce                  f_0 [N], a constant added to f_n: 0 (we have none)
+#   coefficientRestitution        e: gamma_n = sqrt(4 meff k1 / (1 + (pi/ln e)^2)), per contact
+#   coeffFrictionStiffness        kt / k1 (tan_luding): kt = k1 * that
+#   FrictionViscosity             gamma_t / gamma_n (tan_luding): gamma_t = gamma_n * that
+#   coefficientFriction           mu (static; the Coulomb limit mu |f_n + kc delta - f_0|, as ours)
+#   FluidViscosity                mu_dynamic / mu (tan_luding): 1, a single mu as ours
+# and the setting limitForce off (on by default: f_n < 0 clipped to 0 when kc = f_0 = 0; pair
+# granular does not clip without limit_damping). So k1, kp, kc, phi_f, kt, gamma_t/gamma_n, mu
+# match exactly. What does not:
+#   - gamma_n: LIGGGHTS derives it from e and each contact's reduced mass; e is chosen so that two
+#     grains of the mean diameter (2 a0) get our gamma_n, other pairs get gamma_n sqrt(meff/meff0)
+#     (about 0.55x to 1.5x over the packing's size range); gamma_t = 0.25 of that likewise.
+#   - the adhesive branch: LIGGGHTS lowers the history with the lagged k2, dm = (k2 + kc)/(k2 - k1)
+#     delta, which leaves the contact off the -kc delta line at the next step (the force jumps);
+#     ours solves for the dm whose k2(dm) line passes through (delta, -kc delta). Only kc > 0.
+#   - sliding: tan_luding tests the spring force alone against the Coulomb limit and drops the
+#     tangential damping while sliding; linear_history tests spring + damping.
+#   - LIGGGHTS runs luding/tan_luding through its generic (not whitelisted) contact-model template
+#     ("not located in any whitelist ... up to 20%" at startup); hooke/stiffness + history is
+#     whitelisted. That is part of LIGGGHTS's measured cost.
+# Two grains of the mean diameter, loaded, unloaded and sheared into sliding, get the same forces
+# from both codes except at the adhesive step and the onset of sliding (the points above).
+# None of this changes the work per contact much, which is what is measured here.
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 root=$(cd "$here/.." && pwd)
-steps=1000; rounds=3; kc=0; np=1; out=$root/out/bench
+steps=1000; rounds=3; kc=0; kp=110; np=1; out=$root/out/bench
 # the command line as recorded in the results, without the (machine-specific) --out folder
 args=$(printf '%s ' "$@" | sed -E 's/--out [^ ]+ ?//')
 while [[ $# -gt 0 ]]; do
@@ -47,6 +64,7 @@ while [[ $# -gt 0 ]]; do
 done
 source "$root/tools/toolchain.sh"
 need_lmp
+need_sbtool
 mkdir -p "$out"
 
 # LIGGGHTS is not a project dependency: install Debian's package on demand.
@@ -73,26 +91,29 @@ if [[ ! -f $out/packing.liggghts.data || $out/packing.data -nt $out/packing.ligg
     "$out/packing.data" >"$out/packing.liggghts.data"
 fi
 
-# LIGGGHTS constants for the mean-diameter contact (see the header): reff = d/4, meff = m/2, v = 1.
-read -r Y e < <(awk -v d=0.0022 -v rho=2000 -v k1=100 -v g=0.002 -v nu=0.25 -v v=1 'BEGIN {
-  pi = atan2(0, -1); reff = d / 4; meff = pi / 6 * d^3 * rho / 2
-  yeff = (k1 / ((16/15)^0.8 * reff^0.4 * (meff * v * v)^0.2))^1.25
-  x = 4 * meff * k1 / (g * g) - 1                       # (pi/ln e)^2
-  printf "%.6g %.6g\n", 2 * (1 - nu * nu) * yeff, exp(-pi / sqrt(x)) }')
-kp2k1=1.1                                                   # kp / k1 = 110 / 100
-kc2k1=$(awk -v kc="$kc" 'BEGIN {print kc / 100}')
+# LIGGGHTS cannot include parameters.lmp (its checks use string comparisons): lmp reads it once
+# and hands the values on, so both codes get the same numbers.
+params=(k1 gamma_n kt xgammat mu phi_f a0 rho)
+printf 'include %s\nprint "%s" file params.ll.txt screen no\n' "$root/inputs/split-bottom/parameters.lmp" \
+  "$(printf '${%s} ' "${params[@]}")" >"$out/in.ll.params"
+(cd "$out" && "$LMP" -nocite -log none -screen none -in in.ll.params)
+read -r "${params[@]}" <"$out/params.ll.txt"
+liggghts_vars=()
+for p in "${params[@]}" kp kc; do liggghts_vars+=(-var "$p" "${!p}"); done
 
-tail_args="damping velocity tangential linear_history 28.57 0.25 0.01"
+# $ escaped: the LAMMPS deck includes parameters.lmp and expands them itself
+tail_args='damping velocity tangential linear_history ${kt} ${xgammat} ${mu}'
 declare -A models=(
-  [lammps_hooke]="hooke 100 0.002 $tail_args"
-  [lammps_luding]="luding 100 0.002 110 $kc 0.05 $tail_args"
+  [lammps_hooke]="hooke \${k1} \${gamma_n} $tail_args"
+  [lammps_luding]="luding \${k1} \${gamma_n} $kp $kc \${phi_f} $tail_args"
   [liggghts_hooke]="hooke/stiffness tangential history absolute_damping on"
-  [liggghts_luding]="hooke/hysteresis tangential history"
+  [liggghts_luding]="luding tangential tan_luding limitForce off"
 )
 order=(lammps_hooke lammps_luding liggghts_hooke liggghts_luding)
 
 lammps_deck() {
   cat <<DECK
+include $root/inputs/split-bottom/parameters.lmp
 units si
 atom_style sphere
 atom_modify map array
@@ -115,32 +136,43 @@ run $steps
 DECK
 }
 
+# the values of parameters.lmp and kp, kc arrive as -var (see liggghts_vars)
 liggghts_deck() {
-  cat <<DECK
+  cat <<'DECK'
 atom_style granular
 atom_modify map array
 boundary p p fm
 newton off
 communicate single vel yes
 units si
-soft_particles yes
 read_data packing.liggghts.data
 neighbor 0.0002 bin
 neigh_modify every 1000000 delay 1000000 check no
 # hooke/stiffness: the constants of lammps_hooke exactly
-fix kn all property/global kn peratomtypepair 1 100
-fix kt all property/global kt peratomtypepair 1 28.57
-fix gn all property/global gamman_abs peratomtypepair 1 0.002
-fix gt all property/global gammat_abs peratomtypepair 1 0.0005
-# hooke/hysteresis: Y, e give kn = 100 N/m, gamman = 0.002 kg/s on a mean-diameter contact
-fix Y all property/global youngsModulus peratomtype $Y
-fix nu all property/global poissonsRatio peratomtype 0.25
-fix e all property/global coefficientRestitution peratomtypepair 1 $e
-fix v all property/global characteristicVelocity scalar 1.0
-fix kp all property/global coefficientMaxElasticStiffness peratomtypepair 1 $kp2k1
-fix kc all property/global coefficientAdhesionStiffness peratomtypepair 1 $kc2k1
-fix phi all property/global coefficientPlasticityDepth peratomtypepair 1 0.05
-fix mu all property/global coefficientFriction peratomtypepair 1 0.01
+variable gamma_t equal ${xgammat}*${gamma_n}
+fix kn all property/global kn peratomtypepair 1 ${k1}
+fix kt all property/global kt peratomtypepair 1 ${kt}
+fix gn all property/global gamman_abs peratomtypepair 1 ${gamma_n}
+fix gt all property/global gammat_abs peratomtypepair 1 ${gamma_t}
+# luding + tan_luding: stiffnesses as ratios to k1; e gives gamma_n on two mean grains (meff0)
+variable kp_k1 equal ${kp}/${k1}
+variable kc_k1 equal ${kc}/${k1}
+variable kt_k1 equal ${kt}/${k1}
+variable meff0 equal PI/6*(2*${a0})^3*${rho}/2
+variable e equal exp(-PI/sqrt(4*${meff0}*${k1}/${gamma_n}^2-1))
+fix k1 all property/global LoadingStiffness peratomtypepair 1 ${k1}
+fix kp all property/global UnloadingStiffness peratomtypepair 1 ${kp_k1}
+fix kc all property/global coefficientAdhesionStiffness peratomtypepair 1 ${kc_k1}
+fix phi all property/global coefficientPlasticityDepth peratomtypepair 1 ${phi_f}
+fix f0 all property/global pullOffForce peratomtypepair 1 0
+fix e all property/global coefficientRestitution peratomtypepair 1 ${e}
+fix ktr all property/global coeffFrictionStiffness peratomtypepair 1 ${kt_k1}
+fix gtr all property/global FrictionViscosity peratomtypepair 1 ${xgammat}
+fix mud all property/global FluidViscosity peratomtypepair 1 1.0
+fix mu all property/global coefficientFriction peratomtypepair 1 ${mu}
+print "luding properties: LoadingStiffness ${k1}, UnloadingStiffness ${kp_k1}, coefficientAdhesionStiffness ${kc_k1}, coefficientPlasticityDepth ${phi_f}, pullOffForce 0, coefficientRestitution ${e}, coeffFrictionStiffness ${kt_k1}, FrictionViscosity ${xgammat}, FluidViscosity 1, coefficientFriction ${mu}"
+DECK
+  cat <<DECK
 pair_style gran model $1
 pair_coeff * *
 timestep 1.5e-5
@@ -155,53 +187,47 @@ run $steps
 DECK
 }
 
-# "Pair | min | avg | max |..." (LAMMPS) or "Pair  time (%) = t (p)" (older LAMMPS, LIGGGHTS)
-pair_time() { awk '/^Pair  *\|/ {t=$5} /^Pair  *time/ {t=$5} END {print t}' "$1"; }
-n_atoms() { awk '/^Loop time/ {for (i = 1; i < NF; i++) if ($i == "with") n = $(i+1)} END {print n}' "$1"; }
 # column k of the last thermo line of the last run: 3 contacts (summed over atoms, so each twice), 4 max fx
 thermo_last() { awk -v k="$2" '/^ *Step/ {s=1; next} s && NF == 4 && $1 ~ /^[0-9]+$/ {c=$k} /^Loop time/ {s=0} END {print c}' "$1"; }
 n_neigh() { awk '/^Total # of neighbors/ {n=$NF} END {print n}' "$1"; }
 
-run_model() {
-  local log=$out/log.ll.$1
+run_model() { # name spec round
+  local log=$out/log.ll.$1.$3
   if [[ $1 == lammps_* ]]; then
     lammps_deck "$2" >"$out/in.ll.$1"
     (cd "$out" && "${mpi[@]}" "$LMP" -nocite -log "$log" -in "in.ll.$1" >/dev/null) || { echo "$1 failed: see $log" >&2; exit 1; }
   else
     liggghts_deck "$2" >"$out/in.ll.$1"
-    (cd "$out" && "${mpi[@]}" "$LIGGGHTS" -log "$log" -in "in.ll.$1" >/dev/null) || { echo "$1 failed: see $log" >&2; exit 1; }
+    (cd "$out" && "${mpi[@]}" "$LIGGGHTS" -log "$log" "${liggghts_vars[@]}" -in "in.ll.$1" >/dev/null) || { echo "$1 failed: see $log" >&2; exit 1; }
   fi
-  # the pair time is the average over ranks: times ranks gives core-seconds
-  awk -v t="$(pair_time "$log")" -v n="$(n_atoms "$log")" -v s="$steps" -v p="$np" \
-    'BEGIN {if (t == "" || n == "") exit 1; printf "%.6g\n", t*p/(n*s)*1e6}'
 }
 
 mapfile -t mpi < <(mpi_launcher "$np")
-declare -A samples
+logs=()
 for ((r = 1; r <= rounds; r++)); do
-  for m in "${order[@]}"; do samples[$m]+="$(run_model "$m" "${models[$m]}") "; done
+  for m in "${order[@]}"; do
+    run_model "$m" "${models[$m]}" "$r"
+    logs+=(--log "$m=$out/log.ll.$m.$r")
+  done
 done
-median() { tr ' ' '\n' | sed '/^$/d' | sort -g | awk '{a[NR]=$1} END {print a[int((NR+1)/2)]}'; }
-ref=$(echo "${samples[lammps_hooke]}" | median)
+last() { echo "$out/log.ll.$1.$rounds"; }
 mkdir -p "$here/results"
 {
-  echo "# LIGGGHTS $(dpkg-query -W -f='${Version}' liggghts 2>/dev/null || echo '?') hooke/hysteresis vs the LAMMPS plugin's luding"
-  echo "# (kp 110, kc $kc, phi_f 0.05 N/m), settled packing of $(n_atoms "$out/log.ll.lammps_hooke") grains, $np rank(s),"
-  echo "# $steps steps, median of $rounds interleaved rounds; pair time in core-microseconds per atom-step"
-  echo "# LIGGGHTS constants: youngsModulus $Y, poissonsRatio 0.25, coefficientRestitution $e,"
-  echo "#   characteristicVelocity 1, coefficientMaxElasticStiffness $kp2k1, coefficientAdhesionStiffness $kc2k1,"
-  echo "#   coefficientPlasticityDepth 0.05, coefficientFriction 0.01; liggghts_hooke: hooke/stiffness kn 100,"
-  echo "#   kt 28.57, gamman_abs 0.002, gammat_abs 0.0005 (absolute_damping on)"
+  echo "# LIGGGHTS $(dpkg-query -W -f='${Version}' liggghts 2>/dev/null || echo '?') model luding vs the LAMMPS plugin's luding"
+  echo "# (k1 $k1, kp $kp, kc $kc N/m, phi_f $phi_f, gamma_n $gamma_n kg/s, kt $kt N/m, gamma_t/gamma_n $xgammat, mu $mu),"
+  echo "# settled packing of $(awk '/ atoms$/ {print $1; exit}' "$out/packing.data") grains, $np rank(s), $steps steps, $rounds interleaved rounds:"
+  echo "# the pair time of the last run (sbtool timing --section Pair)"
+  echo "# LIGGGHTS $(grep -m1 '^luding properties:' "$(last liggghts_luding)" | sed 's/^luding //')"
+  echo "# liggghts_hooke: kn $k1, kt $kt, gamman_abs $gamma_n, gammat_abs = $xgammat gamman_abs"
   echo "# command: bench/liggghts-luding.sh $args"
-  printf '%-16s %12s %10s %10s %10s %11s   %s\n' model us/atom-step vs_hooke neighbors contacts max_fx_N samples
+  "$SBTOOL" timing --section Pair --reference lammps_hooke "${logs[@]}"
+  echo
+  echo "# sanity, last round: neighbour pairs (LAMMPS newton on, LIGGGHTS newton off); contacts, the sum"
+  echo "# over atoms of compute contact/atom at the last step (each contact twice); the largest x force"
+  echo "# on a grain then (a check that each pair style exerts the same forces)"
+  printf '%-16s %10s %10s %11s\n' label neighbors contacts max_fx_N
   for m in "${order[@]}"; do
-    med=$(echo "${samples[$m]}" | median)
-    printf '%-16s %12.4g %10.3f %10s %10s %11s   %s\n' "$m" "$med" \
-      "$(awk -v a="$med" -v b="$ref" 'BEGIN {print a/b}')" \
-      "$(n_neigh "$out/log.ll.$m")" "$(thermo_last "$out/log.ll.$m" 3)" \
-      "$(thermo_last "$out/log.ll.$m" 4)" "${samples[$m]}"
+    printf '%-16s %10s %10s %11s\n' "$m" "$(n_neigh "$(last "$m")")" "$(thermo_last "$(last "$m")" 3)" \
+      "$(thermo_last "$(last "$m")" 4)"
   done
-  echo "# neighbors: pairs in the neighbour list (LAMMPS newton on, LIGGGHTS newton off);"
-  echo "# contacts: sum over atoms of compute contact/atom at the last step (each contact twice);"
-  echo "# max_fx_N: largest x force on a grain then (a check that the pair style exerts forces)"
 } | tee "$here/results/liggghts-luding-np$np$([[ $kc == 0 ]] || echo "-kc$kc").txt"
