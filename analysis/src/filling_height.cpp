@@ -1,5 +1,7 @@
 #include "splitbottom/filling_height.hpp"
 
+#include "splitbottom/median.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -15,13 +17,6 @@ FillingHeight failure(HeightStatus status, std::string reason)
   h.status = status;
   h.reason = std::move(reason);
   return h;
-}
-
-double median(std::vector<double> v)
-{
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
 } // namespace

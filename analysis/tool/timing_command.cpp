@@ -4,6 +4,7 @@
 #include "snapshot_args.hpp"
 
 #include "splitbottom/loop_timing.hpp"
+#include "splitbottom/median.hpp"
 
 #include <fmt/format.h>
 
@@ -14,12 +15,7 @@
 namespace sbtool {
 namespace {
 
-double median(std::vector<double> v)
-{
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
+using splitbottom::median;
 
 struct Samples {
   std::vector<splitbottom::LoopTiming> runs;
