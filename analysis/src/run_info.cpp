@@ -93,6 +93,11 @@ ShearLine parse_shear_line(std::string_view line_view, const std::string &source
     if (!v || *v <= 0.0) problem(fmt::format("malformed speed-up '(x{})'", *text));
     s.speedup = *v;
   }
+  if (const auto text = find_number(line, R"(\(t_c/)" + kNumber + R"(\))")) {
+    const auto v = parse_real(*text);
+    if (!v || *v <= 0.0) problem(fmt::format("malformed '(t_c/{})'", *text));
+    s.tc_over_dt = *v;
+  }
   {
     const auto text = find_number(line, R"(\b([0-9]+)\s+steps\s+for\b)");
     const auto n = text ? parse_integer(*text) : std::nullopt;
@@ -110,33 +115,39 @@ ShearLine parse_shear_line(std::string_view line_view, const std::string &source
   return s;
 }
 
+std::optional<ShearLine> find_shear_line(const fs::path &path)
+{
+  std::ifstream in(path);
+  if (!in) return std::nullopt;
+  std::optional<ShearLine> found;
+  std::size_t number = 0;
+  for (std::string line; std::getline(in, line);) {
+    ++number;
+    if (line.rfind("SHEAR:", 0) != 0) continue;
+    const std::string source = fmt::format("{}:{}", path.string(), number);
+    if (!found) {
+      found = parse_shear_line(line, source);
+    } else if (trim(line) != found->text) {
+      throw std::runtime_error(fmt::format(
+          "{}: a second SHEAR line differs from the one on line {} (output of two runs in "
+          "one folder?)",
+          source, found->source.substr(found->source.rfind(':') + 1)));
+    }
+  }
+  if (in.bad()) throw std::runtime_error(fmt::format("{}: read error", path.string()));
+  return found;
+}
+
 ShearLine read_shear_line(const fs::path &run_folder)
 {
   std::vector<std::string> looked_at;
   for (const char *name : {"screen.txt", "log.lammps"}) {
     const fs::path path = run_folder / name;
-    std::ifstream in(path);
-    if (!in) {
+    if (!std::ifstream(path)) {
       looked_at.push_back(fmt::format("{} (missing)", path.string()));
       continue;
     }
-    std::optional<ShearLine> found;
-    std::size_t number = 0;
-    for (std::string line; std::getline(in, line);) {
-      ++number;
-      if (line.rfind("SHEAR:", 0) != 0) continue;
-      const std::string source = fmt::format("{}:{}", path.string(), number);
-      if (!found) {
-        found = parse_shear_line(line, source);
-      } else if (trim(line) != found->text) {
-        throw std::runtime_error(fmt::format(
-            "{}: a second SHEAR line differs from the one on line {} (output of two runs in "
-            "one folder?)",
-            source, found->source.substr(found->source.rfind(':') + 1)));
-      }
-    }
-    if (in.bad()) throw std::runtime_error(fmt::format("{}: read error", path.string()));
-    if (found) return *found;
+    if (auto found = find_shear_line(path)) return *found;
     looked_at.push_back(fmt::format("{} (no line starting with 'SHEAR:')", path.string()));
   }
   throw std::runtime_error(fmt::format(
@@ -150,6 +161,17 @@ std::optional<std::string> SceneEnv::find(std::string_view key) const
   for (const auto &[k, v] : entries)
     if (k == key) return v;
   return std::nullopt;
+}
+
+std::optional<double> SceneEnv::number(std::string_view key) const
+{
+  const auto text = find(key);
+  if (!text) return std::nullopt;
+  const auto v = parse_real(trim(*text));
+  if (!v)
+    throw std::runtime_error(
+        fmt::format("{}: {} = '{}' is not a number", source, key, excerpt(*text)));
+  return v;
 }
 
 SceneEnv parse_scene_env(std::istream &in, const std::string &source)
@@ -210,38 +232,29 @@ RunInfo make_run_info(const std::string &folder, const SceneEnv &env, const Shea
   run.shear_line = shear.text;
   run.scene_env = env.entries;
 
-  auto env_number = [&](const char *key) -> std::optional<double> {
-    const auto text = env.find(key);
-    if (!text) return std::nullopt;
-    const auto v = parse_real(trim(*text));
-    if (!v)
-      throw std::runtime_error(
-          fmt::format("{}: {} = '{}' is not a number", env.source, key, excerpt(*text)));
-    return v;
-  };
   auto contradiction = [&](const char *key, double in_env, double in_shear) {
     throw std::runtime_error(fmt::format("{}: {} = {} contradicts {} ({}): files of two "
                                          "different runs?",
                                          env.source, key, in_env, shear.source, in_shear));
   };
 
-  const auto scale = env_number("scale");
+  const auto scale = env.number("scale");
   if (!scale) throw std::runtime_error(fmt::format("{}: no 'scale' entry", env.source));
   if (!(*scale > 0.0))
     throw std::runtime_error(fmt::format("{}: scale = {} must be > 0", env.source, *scale));
   run.scale = *scale;
-  run.cell = scaled_cell(run.scale, env_number("H0").value_or(kPaperFillingHeight_m));
+  run.cell = scaled_cell(run.scale, env.number("H0").value_or(kPaperFillingHeight_m));
 
-  if (const auto kc = env_number("kc"); kc && !same_value(*kc, shear.kc_N_per_m))
+  if (const auto kc = env.number("kc"); kc && !same_value(*kc, shear.kc_N_per_m))
     contradiction("kc", *kc, shear.kc_N_per_m);
   // scene.env has the requested angle; the deck runs a whole number of snapshot intervals and
   // its SHEAR line says the angle actually run, so they may differ by half an interval
-  const auto angle = env_number("angle");
-  const double slack = 0.5 * env_number("snapshot_every").value_or(0.0);
+  const auto angle = env.number("angle");
+  const double slack = 0.5 * env.number("snapshot_every").value_or(0.0);
   if (angle && !same_value(*angle, shear.angle_rad) &&
       std::abs(*angle - shear.angle_rad) > slack * (1.0 + 1e-9))
     contradiction("angle", *angle, shear.angle_rad);
-  const auto speedup = env_number("speedup");
+  const auto speedup = env.number("speedup");
   if (shear.speedup && speedup && !same_value(*speedup, *shear.speedup))
     contradiction("speedup", *speedup, *shear.speedup);
   run.speedup = shear.speedup ? *shear.speedup : speedup.value_or(1.0);

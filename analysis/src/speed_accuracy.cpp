@@ -2,12 +2,13 @@
 
 #include "splitbottom/run_info.hpp"
 
+#include "json_input.hpp"
+
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <stdexcept>
 
 namespace splitbottom {
@@ -15,24 +16,13 @@ namespace {
 
 namespace fs = std::filesystem;
 
+using detail::json_number;
+
 double env_number(const SceneEnv &env, const std::string &key)
 {
-  const auto v = env.find(key);
+  const auto v = env.number(key);
   if (!v) throw std::runtime_error(fmt::format("{}: no {}", env.source, key));
-  try {
-    std::size_t used = 0;
-    const double x = std::stod(*v, &used);
-    if (used == v->size() && std::isfinite(x)) return x;
-  } catch (const std::exception &) {
-  }
-  throw std::runtime_error(fmt::format("{}: {} = '{}' is not a number", env.source, key, *v));
-}
-
-double json_number(const nlohmann::json &j, const std::string &key, const fs::path &file)
-{
-  if (!j.is_object() || !j.contains(key) || !j[key].is_number())
-    throw std::runtime_error(fmt::format("{}: no number '{}'", file.string(), key));
-  return j[key].get<double>();
+  return *v;
 }
 
 std::optional<double> value(const std::optional<Measured> &m)
@@ -83,14 +73,7 @@ AnalysisCost read_analysis_cost(const fs::path &folder, double transient_rad)
         fmt::format("{}: angle = {} must be > 0", env.source, c.run_angle_rad));
 
   const fs::path file = folder / "fields.json";
-  std::ifstream in(file);
-  if (!in) throw std::runtime_error(fmt::format("{}: cannot open", file.string()));
-  nlohmann::json j;
-  try {
-    in >> j;
-  } catch (const nlohmann::json::exception &e) {
-    throw std::runtime_error(fmt::format("{}: not JSON ({})", file.string(), e.what()));
-  }
+  const auto j = detail::read_json(file);
   const double rate = json_number(j, "rotation_rate_rad_per_s", file);
   const auto &blocks = j.contains("blocks") ? j["blocks"] : nlohmann::json();
   const double used = json_number(blocks, "used", file);

@@ -6,25 +6,10 @@
 #include <fmt/format.h>
 
 #include <cmath>
-#include <fstream>
 #include <map>
-#include <regex>
 #include <stdexcept>
 
 namespace splitbottom {
-namespace {
-
-// The first SHEAR line of a screen output, if any.
-std::optional<std::string> shear_text(const std::filesystem::path &screen)
-{
-  std::ifstream in(screen);
-  std::string line;
-  while (std::getline(in, line))
-    if (line.rfind("SHEAR:", 0) == 0) return line;
-  return std::nullopt;
-}
-
-} // namespace
 
 std::vector<StabilityRun> stability_map(const std::vector<std::filesystem::path> &screens,
                                         double blowup, const std::string &ke_column)
@@ -37,14 +22,11 @@ std::vector<StabilityRun> stability_map(const std::vector<std::filesystem::path>
     const auto log = read_thermo_log(screen);
     StabilityRun r;
     r.source = screen.string();
-    if (const auto text = shear_text(screen)) {
-      const auto shear = parse_shear_line(*text, r.source);
-      r.kc_N_per_m = shear.kc_N_per_m;
-      r.timestep_s = shear.timestep_s;
-      r.steps = shear.steps;
-      std::smatch m;
-      if (std::regex_search(*text, m, std::regex(R"(\(t_c/([0-9.eE+-]+)\))")))
-        r.tc_over_dt = std::stod(m[1]);
+    if (const auto shear = find_shear_line(screen)) {
+      r.kc_N_per_m = shear->kc_N_per_m;
+      r.timestep_s = shear->timestep_s;
+      r.steps = shear->steps;
+      r.tc_over_dt = shear->tc_over_dt;
     } else if (!log.error) {
       throw std::runtime_error(fmt::format("{}: no SHEAR line and no ERROR: not a run of the "
                                            "shear deck",

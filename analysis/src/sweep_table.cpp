@@ -2,12 +2,13 @@
 
 #include "splitbottom/run_info.hpp"
 
+#include "json_input.hpp"
+
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <stdexcept>
 
 namespace fs = std::filesystem;
@@ -15,24 +16,9 @@ namespace fs = std::filesystem;
 namespace splitbottom {
 namespace {
 
-nlohmann::json read_json(const fs::path &path)
-{
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(fmt::format("{}: cannot open", path.string()));
-  try {
-    return nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception &e) {
-    throw std::runtime_error(fmt::format("{}: not JSON: {}", path.string(), e.what()));
-  }
-}
-
-// The entry `key` of `j` as a double; throws naming the file and the key.
-double number(const nlohmann::json &j, const std::string &key, const fs::path &file)
-{
-  if (!j.is_object() || !j.contains(key) || !j[key].is_number())
-    throw std::runtime_error(fmt::format("{}: no number '{}'", file.string(), key));
-  return j[key].get<double>();
-}
+using detail::read_json;
+// the entry `key` of `j` as a double; throws naming the file and the key
+constexpr auto number = detail::json_number;
 
 std::string status_of(const nlohmann::json &fit, const fs::path &file, const std::string &what)
 {

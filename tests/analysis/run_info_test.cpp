@@ -55,6 +55,8 @@ TEST(ShearLine, ParsesTheDecksLine)
   EXPECT_EQ(s.rotation_rate_rad_per_s, 0.251327412287184);
   EXPECT_EQ(s.speedup, std::optional<double>(4.0));
   EXPECT_EQ(s.timestep_s, 1.54421678173572e-05);
+  ASSERT_TRUE(s.tc_over_dt);
+  EXPECT_DOUBLE_EQ(*s.tc_over_dt, 25.0);
   EXPECT_EQ(s.steps, 64416);
   EXPECT_EQ(s.angle_rad, 0.25);
 }
@@ -79,6 +81,8 @@ TEST(ShearLine, NamesWhatIsMissingOrWrong)
   const auto s =
       parse_shear_line(std::regex_replace(line, std::regex(" \\(x4\\)"), ""), "screen.txt:1");
   EXPECT_FALSE(s.speedup);
+  EXPECT_CONTAINS(parse(std::regex_replace(line, std::regex("t_c/[0-9.]+"), "t_c/-2")),
+                  "malformed '(t_c/-2)'");
 }
 
 TEST(SceneEnv, ParsesAndRejects)

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -116,6 +117,21 @@ inline std::vector<std::vector<double>> last_dump_frame(const std::filesystem::p
     }
   }
   return rows;
+}
+
+// largest difference between two dumps, relative to the largest value of each column group
+inline double max_rel_diff(const std::vector<std::vector<double>> &a,
+                           const std::vector<std::vector<double>> &b, std::size_t first,
+                           std::size_t last)
+{
+  EXPECT_EQ(a.size(), b.size());
+  double scale = 0.0, diff = 0.0;
+  for (std::size_t i = 0; i < std::min(a.size(), b.size()); i++)
+    for (std::size_t k = first; k < last; k++) {
+      scale = std::max(scale, std::fabs(a[i][k]));
+      diff = std::max(diff, std::fabs(a[i][k] - b[i][k]));
+    }
+  return scale > 0.0 ? diff / scale : diff;
 }
 
 } // namespace splitbottom::test

@@ -76,20 +76,6 @@ std::string vars(const std::string &newton, const std::string &cut,
          "' -var tangential '" + tangential + "'";
 }
 
-// largest difference between two dumps, relative to the largest value of each column group
-double max_rel_diff(const std::vector<std::vector<double>> &a,
-                    const std::vector<std::vector<double>> &b, std::size_t first, std::size_t last)
-{
-  EXPECT_EQ(a.size(), b.size());
-  double scale = 0.0, diff = 0.0;
-  for (std::size_t i = 0; i < std::min(a.size(), b.size()); i++)
-    for (std::size_t k = first; k < last; k++) {
-      scale = std::max(scale, std::fabs(a[i][k]));
-      diff = std::max(diff, std::fabs(a[i][k] - b[i][k]));
-    }
-  return scale > 0.0 ? diff / scale : diff;
-}
-
 class History : public ::testing::Test {
  protected:
   static void SetUpTestSuite()

@@ -244,15 +244,6 @@ TEST_F(TinyScene, TwoFourAndEightRanksShearLikeOne)
     return dumps.empty() ? std::vector<std::vector<double>>{} : last_dump_frame(dumps.back());
   };
   // columns id type radius mass x y z vx vy vz omegax omegay omegaz, sorted by id
-  auto max_rel = [](const auto &a, const auto &b, std::size_t first, std::size_t last) {
-    double scale = 0.0, diff = 0.0;
-    for (std::size_t i = 0; i < std::min(a.size(), b.size()); i++)
-      for (std::size_t k = first; k < last; k++) {
-        scale = std::max(scale, std::fabs(a[i][k]));
-        diff = std::max(diff, std::fabs(a[i][k] - b[i][k]));
-      }
-    return diff / scale;
-  };
   const auto serial = shear(1);
   ASSERT_GT(serial.size(), 500u);
   // 9: 8 ranks whose grid cuts are shifted to balance the atoms every 100 steps; 10: 8 slabs
@@ -266,14 +257,14 @@ TEST_F(TinyScene, TwoFourAndEightRanksShearLikeOne)
                                                     : run == 10 ? " balanced slabs"
                                                                 : " ranks");
     ASSERT_EQ(parallel.size(), serial.size()) << ranks;
-    EXPECT_EQ(max_rel(serial, parallel, 0, 1), 0.0) << "ids, " << ranks;
-    std::cout << ranks << " against 1: positions " << max_rel(serial, parallel, 4, 7)
-              << ", velocities " << max_rel(serial, parallel, 7, 10) << ", spins "
-              << max_rel(serial, parallel, 10, 13) << "\n";
+    EXPECT_EQ(max_rel_diff(serial, parallel, 0, 1), 0.0) << "ids, " << ranks;
+    std::cout << ranks << " against 1: positions " << max_rel_diff(serial, parallel, 4, 7)
+              << ", velocities " << max_rel_diff(serial, parallel, 7, 10) << ", spins "
+              << max_rel_diff(serial, parallel, 10, 13) << "\n";
     // the dumps hold 10 digits; round-off of the force sums grows little in a few hundred steps
-    EXPECT_LT(max_rel(serial, parallel, 4, 7), 1e-9) << "positions, " << ranks;
-    EXPECT_LT(max_rel(serial, parallel, 7, 10), 1e-8) << "velocities, " << ranks;
-    EXPECT_LT(max_rel(serial, parallel, 10, 13), 1e-8) << "spins, " << ranks;
+    EXPECT_LT(max_rel_diff(serial, parallel, 4, 7), 1e-9) << "positions, " << ranks;
+    EXPECT_LT(max_rel_diff(serial, parallel, 7, 10), 1e-8) << "velocities, " << ranks;
+    EXPECT_LT(max_rel_diff(serial, parallel, 10, 13), 1e-8) << "spins, " << ranks;
   }
 }
 

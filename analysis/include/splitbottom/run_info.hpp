@@ -34,6 +34,7 @@ struct ShearLine {
   double rotation_rate_rad_per_s = 0.0; // rot, speed-up included
   std::optional<double> speedup;        // the "(x4)", when printed
   double timestep_s = 0.0;
+  std::optional<double> tc_over_dt; // the "(t_c/25)" after dt, when printed
   std::int64_t steps = 0;
   double angle_rad = 0.0;
 };
@@ -41,6 +42,10 @@ struct ShearLine {
 // Throws std::runtime_error("<source>: ...") naming the item that is missing or malformed
 // (rot and dt must be > 0, kc >= 0), or when steps * rot * dt is not the angle to within a step.
 ShearLine parse_shear_line(std::string_view line, const std::string &source);
+// The first line starting with "SHEAR:" of one file (a screen output or a log); empty when there
+// is none. Throws std::runtime_error as parse_shear_line, when a later SHEAR line says something
+// else (two runs in one file), or for a read error; a missing file has no line.
+std::optional<ShearLine> find_shear_line(const std::filesystem::path &file);
 // The first line starting with "SHEAR:" of <folder>/screen.txt, or of <folder>/log.lammps when
 // there is no screen.txt. Throws std::runtime_error naming the files looked at when there is no
 // such line, or when a later SHEAR line says something else (two runs in one folder).
@@ -52,6 +57,9 @@ struct SceneEnv {
   std::vector<std::pair<std::string, std::string>> entries; // in file order
 
   std::optional<std::string> find(std::string_view key) const;
+  // The entry as a number; empty when absent. Throws std::runtime_error naming the file, the key
+  // and the text when it is not a number.
+  std::optional<double> number(std::string_view key) const;
 };
 
 // Throws std::runtime_error("<source>:<line>: ...") for a missing file, a line without '=', an
