@@ -120,9 +120,10 @@ TEST_F(TinyScene, GlueAndMobileGrainsBehave)
 TEST_F(TinyScene, DeckAndPluginAgreeOnTheCollisionTime)
 {
   const std::string log = screen();
-  const double deck = number_after(log, "dt = [0-9.eE+-]+ s \\(t_c/"),
-               plugin = number_after(log, "dt = t_c/");
-  ASSERT_TRUE(std::isfinite(deck) && std::isfinite(plugin)) << log;
+  const auto shear = splitbottom::read_shear_line(run());
+  ASSERT_TRUE(shear.tc_over_dt) << shear.text;
+  const double deck = *shear.tc_over_dt, plugin = number_after(log, "dt = t_c/");
+  ASSERT_TRUE(std::isfinite(plugin)) << log;
   EXPECT_GE(plugin, deck * (1 - 1e-9));
   EXPECT_LT(plugin, deck * 1.05);
 }
