@@ -2,7 +2,7 @@
 # The analysis of one finished run of inputs/run-scene, into a folder that `sbtool table` reads.
 #
 #   bench/analyse-run.sh RUN DEST [--skip-angle 0.1] [--zmin 0.1] [--zmax 0.9] [--no-forces]
-#                        [--coarse WIDTH]
+#                        [--coarse WIDTH] [--base auto|floor|Z0]
 #
 # Writes, into DEST (replaced only when the analysis succeeded, so nothing half-written is left):
 #   scene.env (the run's, the packing by name only), fields.json, profile.csv (sbtool fields),
@@ -12,7 +12,9 @@
 #   the tools' output *.txt.
 # The profile and the snapshots before `skip-angle` rad of rotation are left out. --coarse: the
 # profile comes from the particle snapshots coarse-grained with a Gaussian of WIDTH mean radii
-# (sbtool coarse) instead of the deck's fix ave/chunk bins (H still comes from those).
+# (sbtool coarse) instead of the deck's fix ave/chunk bins (H still comes from those). --base: z
+# and H from the top of the glued bottom layer (auto; the default, the floor when the run has
+# none), the floor, or Z0 metres.
 # Exit status: 0 ok, 1 a fit failed (the folder is written, see fit.txt), 2 the analysis failed
 # (the folder is not written). sbtool: the build's (tools.env), or SBTOOL.
 set -euo pipefail
@@ -21,13 +23,14 @@ root=$(cd "$here/.." && pwd)
 source "$root/tools/toolchain.sh"
 need_sbtool
 sbtool=$SBTOOL
-[[ $# -ge 2 ]] || { sed -n '2,19p' "$0" | sed 's/^# \{0,1\}//' >&2; exit 2; }
+[[ $# -ge 2 ]] || { sed -n '2,/^set -euo/p' "$0" | sed '$d' | sed 's/^# \{0,1\}//' >&2; exit 2; }
 run=$1 dest=$2; shift 2
-skip_angle=0.1 zmin=0.1 zmax=0.9 forces=1 coarse=
+skip_angle=0.1 zmin=0.1 zmax=0.9 forces=1 coarse= base=
 while [[ $# -gt 0 ]]; do
   case $1 in
     --skip-angle) skip_angle=$2; shift 2 ;; --zmin) zmin=$2; shift 2 ;;
     --zmax) zmax=$2; shift 2 ;; --no-forces) forces=; shift ;; --coarse) coarse=$2; shift 2 ;;
+    --base) base=$2; shift 2 ;;
     *) echo "analyse-run: unknown argument '$1'" >&2; exit 2 ;;
   esac
 done
@@ -51,7 +54,7 @@ if [[ $status -eq 0 && -n $coarse ]]; then
 fi
 if [[ $status -eq 0 ]]; then
   "$sbtool" fit --profile "$tmp/profile.csv" --H auto --fields "$tmp/fields.json" --Rs auto \
-    --zmin "$zmin" --zmax "$zmax" --csv "$tmp/band.csv" --json "$tmp/fit.json" >"$tmp/fit.txt" 2>&1 ||
+    ${base:+--base "$base"} --zmin "$zmin" --zmax "$zmax" --csv "$tmp/band.csv" --json "$tmp/fit.json" >"$tmp/fit.txt" 2>&1 ||
     status=$?
 fi
 if [[ $status -le 1 ]]; then
@@ -61,10 +64,6 @@ if [[ $status -le 1 ]]; then
   [[ $s -le 1 ]] || status=$s
 fi
 if [[ $status -le 1 ]]; then
-  # H and Rs as the fit used them
-  H=$(sed -n 's/.*"H_m": *\([-0-9.eE+]*\).*/\1/p' "$tmp/fields.json" | head -n 1)
-  Rs=$(sed -n 's/.*"split_radius_m": *\([-0-9.eE+]*\).*/\1/p' "$tmp/fields.json" | head -n 1)
-  z0=$(sed -n 's/.*"base_height_m": *\([-0-9.eE+]*\).*/\1/p' "$tmp/fit.json" | head -n 1)
   if [[ -n $forces ]]; then
     "$sbtool" forces --run "$run" --all --skip-angle "$skip_angle" --fit "$tmp/fit.json" \
       --select inside --json "$tmp/forces.json" >"$tmp/forces.txt" 2>&1 || rm -f "$tmp/forces.json"
@@ -73,8 +72,9 @@ if [[ $status -le 1 ]]; then
     --json "$tmp/stress.json" --plot "$tmp/stress.png" >"$tmp/stress.txt" 2>&1 ||
     rm -f "$tmp/stress.json"
   rm -f "$tmp/stress.csv" # one line per cell: regenerated in seconds, not kept
-  "$sbtool" plot --profile "$tmp/profile.csv" --H "$H" --Rs "$Rs" --base "${z0:-0}" --zmin "$zmin" --zmax "$zmax" \
-    --what bands --out "$tmp/bands.png" >/dev/null 2>&1 || true
+  # H, Rs, the base and the z/H range as the fit used them
+  "$sbtool" plot --profile "$tmp/profile.csv" --fit "$tmp/fit.json" --what bands \
+    --out "$tmp/bands.png" >/dev/null 2>&1 || true
 fi
 if [[ $status -gt 1 || ! -f $tmp/fit.json ]]; then
   cat "$tmp"/*.txt >&2 || true

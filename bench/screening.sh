@@ -15,6 +15,8 @@
 #   rate1                     rotation 2 pi 0.01 rad/s (4 times slower, 4 times the steps)
 #   rate0.16                  rotation 0.01 rad/s, the paper's text (25 times the steps)
 #   long                      1.5 rad instead of 0.5
+#   floor-s4711 floor-s1 floor-s2   the reference runs analysed with z and H from the floor
+#                             instead of the top of the glued bottom layer (no new run)
 # Resumable: a finished run (DIR/<variant>/half/kc<kc>/scene.env) is not run again, and an
 # interrupted one continues from its last restart file; a finished run is analysed (with
 # bench/analyse-run.sh, into RESULTS/<variant>/kc<kc>/) when its analysis is missing or older.
@@ -29,7 +31,7 @@ runs=$root/out/screening
 results=$root/bench/results/screening
 np=2
 only=
-all_variants="ref-s4711 ref-s1 ref-s2 spring luding dt25 kp110 rate1 long rate0.16"
+all_variants="ref-s4711 ref-s1 ref-s2 floor-s4711 floor-s1 floor-s2 spring luding dt25 kp110 rate1 long rate0.16"
 while [[ $# -gt 0 ]]; do
   case $1 in
     --runs) runs=${2:?}; shift 2 ;;
@@ -57,6 +59,7 @@ knobs() {
     rate1) echo "--packing $(ref_packing) --var speedup=1" ;;
     rate0.16) echo "--packing $(ref_packing) --var speedup=0.159154943091895" ;;
     long) echo "--packing $(ref_packing) --var angle=1.5" ;;
+    floor-s*) echo "--var seed=${1#floor-s}" ;; # the ref-s* run itself, analysed differently
     *) echo "screening: unknown variant '$1' (--list)" >&2; return 2 ;;
   esac
 }
@@ -67,15 +70,17 @@ sbtool=$SBTOOL
 failed=0
 for v in $variants; do
   k=$(knobs "$v") || exit 2
+  # the analysis-only variants read the runs of the variant they re-analyse
+  case $v in floor-s*) runv=ref-s${v#floor-s} analysis=(--base floor) ;; *) runv=$v analysis=() ;; esac
   for kc in 0 50; do
-    run=$runs/$v/half/kc$kc dest=$results/$v/kc$kc
+    run=$runs/$runv/half/kc$kc dest=$results/$v/kc$kc
     if [[ ! -f $run/scene.env ]]; then
       # shellcheck disable=SC2086
-      "$root/inputs/run-scene" "${base[@]}" --kc "$kc" $k --out "$runs/$v" ||
+      "$root/inputs/run-scene" "${base[@]}" --kc "$kc" $k --out "$runs/$runv" ||
         { echo "screening: $v kc = $kc failed" >&2; failed=1; continue; }
     fi
     if [[ ! -f $dest/fit.json || $run/scene.env -nt $dest/fit.json ]]; then
-      "$here/analyse-run.sh" "$run" "$dest" || { echo "screening: analysis of $v kc = $kc failed" >&2; failed=1; }
+      "$here/analyse-run.sh" "$run" "$dest" ${analysis[@]+"${analysis[@]}"} || { echo "screening: analysis of $v kc = $kc failed" >&2; failed=1; }
     fi
   done
 done
@@ -89,8 +94,11 @@ done
 if [[ ${#refs[@]} -ge 4 ]]; then
   "$sbtool" compare "${refs[@]}" ${others[@]+"${others[@]}"} --markdown "$results/compare.md" \
     --csv "$results/compare.csv" >/dev/null
-  for d in "$results"/*/kc*/; do "$sbtool" windows --run "$runs/$(basename "$(dirname "$d")")/half/$(basename "$d")" \
-    --csv "$d/windows.csv" >"$d/windows.txt" 2>&1 || true; done
+  for d in "$results"/*/kc*/; do
+    v=$(basename "$(dirname "$d")")
+    [[ $v != floor-s* ]] || continue # the same runs as ref-s*
+    "$sbtool" windows --run "$runs/$v/half/$(basename "$d")" --csv "$d/windows.csv" >"$d/windows.txt" 2>&1 || true
+  done
 fi
 # the command that regenerates the whole study (finished runs are kept, so it only fills gaps)
 echo "bench/screening.sh --runs $(realpath --relative-to="$root" "$runs") --np $np" >"$results/command.txt"

@@ -3,7 +3,9 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include <fstream>
 #include <ostream>
+#include <stdexcept>
 
 namespace splitbottom {
 namespace {
@@ -33,6 +35,38 @@ std::string csv_quote(const std::string &s)
 }
 
 } // namespace
+
+BandAnalysisOptions parse_band_options_json(std::istream &in, const std::string &source_name)
+{
+  const auto j = nlohmann::json::parse(in, nullptr, false);
+  if (j.is_discarded() || !j.is_object())
+    throw std::runtime_error(fmt::format("{}: not a JSON object", source_name));
+  auto number = [&](const char *key) {
+    if (!j.contains(key) || !j[key].is_number())
+      throw std::runtime_error(
+          fmt::format("{}: no number '{}' (written by `sbtool fit --json`)", source_name, key));
+    return j[key].get<double>();
+  };
+  BandAnalysisOptions o;
+  o.H_m = number("H_m");
+  o.Rs_m = number("Rs_m");
+  o.base_height_m = number("base_height_m");
+  const auto range = j.find("z_over_H_range");
+  if (range == j.end() || !range->is_array() || range->size() != 2 || !(*range)[0].is_number() ||
+      !(*range)[1].is_number())
+    throw std::runtime_error(fmt::format(
+        "{}: no 'z_over_H_range' [zmin, zmax] (written by `sbtool fit --json`)", source_name));
+  o.zmin_over_H = (*range)[0].get<double>();
+  o.zmax_over_H = (*range)[1].get<double>();
+  return o;
+}
+
+BandAnalysisOptions read_band_options_json(const std::filesystem::path &path)
+{
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(fmt::format("{}: cannot open fit JSON", path.string()));
+  return parse_band_options_json(in, path.string());
+}
 
 std::string band_analysis_json(const BandAnalysis &a)
 {

@@ -71,6 +71,7 @@ VariantMeasures read_variant(const fs::path &folder)
   std::sort(v.rows.begin(), v.rows.end(),
             [](const SweepRow &a, const SweepRow &b) { return a.kc_N_per_m < b.kc_N_per_m; });
   v.parameters = v.rows.front().parameters;
+  v.base_height_m = v.rows.front().base_height_m;
   const auto &lo = v.rows.front(), &hi = v.rows.back();
   if (v.rows.size() >= 2 && lo.W_top_m && hi.W_top_m && lo.W_top_m->value > 0.0)
     v.width_ratio = hi.W_top_m->value / lo.W_top_m->value;
@@ -141,7 +142,13 @@ std::string comparison_markdown(const Comparison &c)
   }
   s += "\n";
   for (std::size_t v = 0; v < c.variants.size(); ++v) {
-    s += fmt::format("| {} | {} |", c.variants[v].name, c.variants[v].parameters);
+    const auto &var = c.variants[v];
+    // the analysis's base is as much a part of the set as the run's law
+    const std::string base = var.base_height_m > 0.0
+                                 ? fmt::format("z0 {:.2f} mm", 1e3 * var.base_height_m)
+                                 : std::string("z0 floor");
+    s += fmt::format("| {} | {} |", var.name,
+                     var.parameters.empty() ? base : var.parameters + ", " + base);
     for (std::size_t m = 0; m < c.measure_names.size(); ++m) {
       const auto &x = c.values[v][m];
       const auto &r = c.reference[m];
@@ -158,21 +165,21 @@ std::string comparison_markdown(const Comparison &c)
 
 std::string comparison_csv(const Comparison &c)
 {
-  std::string s = "variant,parameters,reference";
+  std::string s = "variant,parameters,z0_m,reference";
   for (const auto &m : c.measure_names) s += "," + m;
   s += "\n";
   auto cell = [](const std::optional<double> &x) {
     return x ? fmt::format("{:.10g}", *x) : std::string();
   };
   for (const char *what : {"mean", "sd"}) {
-    s += fmt::format("reference {},,", what);
+    s += fmt::format("reference {},,,", what);
     for (const auto &r : c.reference)
       s += "," + (r.n == 0 ? std::string() : cell(what[0] == 'm' ? r.mean : r.sd));
     s += "\n";
   }
   for (std::size_t v = 0; v < c.variants.size(); ++v) {
-    s += fmt::format("{},{},{}", c.variants[v].name, c.variants[v].parameters,
-                     v < c.n_reference ? "yes" : "no");
+    s += fmt::format("{},{},{:.6g},{}", c.variants[v].name, c.variants[v].parameters,
+                     c.variants[v].base_height_m, v < c.n_reference ? "yes" : "no");
     for (const auto &x : c.values[v]) s += "," + cell(x);
     s += "\n";
   }

@@ -94,6 +94,7 @@ struct PlotArgs {
   double base_height_m = 0.0; // z0, as `fit --base`
   double zmin_over_H = 0.1;
   double zmax_over_H = 1.0;
+  std::string fit_json; // H, Rs, base and z/H range from `sbtool fit --json` instead
   std::string gnuplot = "gnuplot";
   std::string keep_dir;
 };

@@ -2,6 +2,7 @@
 #include "gnuplot.hpp"
 
 #include "splitbottom/band_analysis.hpp"
+#include "splitbottom/band_report.hpp"
 #include "splitbottom/profile_io.hpp"
 #include "splitbottom/ries_fit.hpp"
 #include "splitbottom/unger_fit.hpp"
@@ -11,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
+#include <vector>
 
 namespace fs = std::filesystem;
 
@@ -101,8 +103,11 @@ std::string write_omega_plot(const PlotArgs &args, const splitbottom::Profile &p
       for (const auto &s : row.samples)
         out << fmt::format("{} {} {}\n", 1e3 * s.r_m, s.omega, s.sigma);
       out << "\n\n";
-      titles += args.H_m > 0.0 ? fmt::format("z/H={:.2f} ", row.z_m / args.H_m)
-                               : fmt::format("z={:.1f}mm ", 1e3 * row.z_m);
+      // z/H as the fit counts it: (z - z0) / (H - z0)
+      titles += args.H_m > args.base_height_m
+                    ? fmt::format("z/H={:.2f} ",
+                                  (row.z_m - args.base_height_m) / (args.H_m - args.base_height_m))
+                    : fmt::format("z={:.1f}mm ", 1e3 * row.z_m);
     }
   }
   std::string s = fmt::format("titles = {}\n", gp_quote(titles));
@@ -126,27 +131,41 @@ CLI::App *add_plot_command(CLI::App &app, PlotArgs &args)
   cmd->add_option("--what", args.what, "bands: Rc(z), W(z) and the fits; omega: the profiles")
       ->capture_default_str()
       ->check(CLI::IsMember({"bands", "omega"}));
-  cmd->add_option("--H", args.H_m, "Filling height [m] (required for bands)")
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--Rs", args.Rs_m, "Split radius [m] (required for bands)")
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--base", args.base_height_m,
-                  "Base z0 of the flow [m] (as `fit --base`; z/H is (z - z0) / (H - z0))")
-      ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--zmin", args.zmin_over_H, "Lowest z/H fitted")->capture_default_str();
-  cmd->add_option("--zmax", args.zmax_over_H, "Highest z/H fitted")->capture_default_str();
+  auto *fit = cmd->add_option("--fit", args.fit_json,
+                              "Fit JSON (`sbtool fit --json`): plot with its H, Rs, base and z/H "
+                              "range, in place of the five options below");
+  std::vector<CLI::Option *> by_hand{
+      cmd->add_option("--H", args.H_m, "Filling height [m] (bands: this or --fit)")
+          ->check(CLI::PositiveNumber),
+      cmd->add_option("--Rs", args.Rs_m, "Split radius [m] (bands: this or --fit)")
+          ->check(CLI::PositiveNumber),
+      cmd->add_option("--base", args.base_height_m,
+                      "Base z0 of the flow [m] (as `fit --base`; z/H is (z - z0) / (H - z0))")
+          ->capture_default_str()
+          ->check(CLI::NonNegativeNumber),
+      cmd->add_option("--zmin", args.zmin_over_H, "Lowest z/H fitted")->capture_default_str(),
+      cmd->add_option("--zmax", args.zmax_over_H, "Highest z/H fitted")->capture_default_str()};
+  for (auto *o : by_hand) fit->excludes(o);
   cmd->add_option("--gnuplot", args.gnuplot, "gnuplot executable")->capture_default_str();
   cmd->add_option("--keep", args.keep_dir,
                   "Keep the generated gnuplot script and data in this directory");
   return cmd;
 }
 
-int run_plot(const PlotArgs &args)
+int run_plot(const PlotArgs &given)
 {
+  PlotArgs args = given;
+  if (!args.fit_json.empty()) {
+    const auto fit = splitbottom::read_band_options_json(args.fit_json);
+    args.H_m = fit.H_m;
+    args.Rs_m = fit.Rs_m;
+    args.base_height_m = fit.base_height_m;
+    args.zmin_over_H = fit.zmin_over_H;
+    args.zmax_over_H = fit.zmax_over_H;
+  }
   const bool bands = args.what == "bands";
-  if (bands && (args.H_m <= 0.0 || args.Rs_m <= 0.0))
-    throw std::runtime_error("plot --what bands needs --H and --Rs");
+  if (bands && args.fit_json.empty() && (args.H_m <= 0.0 || args.Rs_m <= 0.0))
+    throw std::runtime_error("plot --what bands needs --fit, or --H and --Rs");
   GnuplotJob job;
   job.gnuplot = args.gnuplot;
   job.out = args.out;

@@ -158,6 +158,42 @@ TEST(BandReport, JsonCarriesFitsAndFailures)
   EXPECT_TRUE(saw_failure);
 }
 
+TEST(BandReport, OptionsComeBackFromTheJson)
+{
+  SyntheticBand band;
+  auto o = options_for(band);
+  o.base_height_m = 0.0022;
+  o.zmin_over_H = 0.15;
+  o.zmax_over_H = 0.8;
+  std::istringstream json(band_analysis_json(analyse_band(make_synthetic_profile(band), o)));
+  const auto back = parse_band_options_json(json, "fit.json");
+  EXPECT_EQ(back.H_m, o.H_m);
+  EXPECT_EQ(back.Rs_m, o.Rs_m);
+  EXPECT_EQ(back.base_height_m, o.base_height_m);
+  EXPECT_EQ(back.zmin_over_H, o.zmin_over_H);
+  EXPECT_EQ(back.zmax_over_H, o.zmax_over_H);
+}
+
+TEST(BandReport, OptionsReaderNamesTheFileAndTheMissingEntry)
+{
+  auto message = [](const std::string &text) {
+    std::istringstream in(text);
+    try {
+      parse_band_options_json(in, "run/fit.json");
+    } catch (const std::runtime_error &e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(message("{\"H_m\": 0.03").find("run/fit.json: not a JSON object"), std::string::npos);
+  const auto no_base = message(R"({"H_m": 0.03, "Rs_m": 0.085, "z_over_H_range": [0.1, 1]})");
+  EXPECT_NE(no_base.find("run/fit.json: no number 'base_height_m'"), std::string::npos) << no_base;
+  const auto bad_range =
+      message(R"({"H_m": 0.03, "Rs_m": 0.085, "base_height_m": 0, "z_over_H_range": [0.1]})");
+  EXPECT_NE(bad_range.find("z_over_H_range"), std::string::npos) << bad_range;
+  EXPECT_THROW(read_band_options_json("/nonexistent/fit.json"), std::runtime_error);
+}
+
 TEST(BandReport, CsvHasOneLinePerRowAndNoNaN)
 {
   SyntheticBand band;

@@ -259,6 +259,48 @@ TEST_F(SbtoolCli, PlotWritesPng)
   }
 }
 
+TEST_F(SbtoolCli, PlotTakesTheGeometryFromTheFit)
+{
+  if (run("plot --profile /dev/null --out x.png --what omega").output.find("gnuplot not found") !=
+      std::string::npos)
+    GTEST_SKIP() << "gnuplot is not installed";
+  const auto profile = path("synth.csv"), json = path("fit.json"), keep = path("kept");
+  ASSERT_EQ(run("synth --out '" + profile + "'").exit_code, 0);
+  ASSERT_EQ(run("fit --profile '" + profile + "' " + kGeometry +
+                " --base 0.004 --zmin 0.2 --zmax 0.9 --json '" + json + "'")
+                .exit_code,
+            0);
+  const auto r = run("plot --profile '" + profile + "' --fit '" + json + "' --keep '" + keep +
+                     "' --out '" + path("bands.png") + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  // the plotted rows are the fit's: the same z/H, counted from its base, in its range
+  std::ifstream in(json);
+  const auto j = nlohmann::json::parse(in);
+  std::vector<double> fitted;
+  for (const auto &row : j.at("rows"))
+    if (row.at("status") == "ok") fitted.push_back(row.at("z_over_H").get<double>());
+  std::vector<double> plotted;
+  std::ifstream dat(keep + "/bands.dat");
+  for (std::string line; std::getline(dat, line);)
+    if (!line.empty() && line[0] != '#') plotted.push_back(std::stod(line));
+  ASSERT_EQ(plotted.size(), fitted.size());
+  ASSERT_FALSE(fitted.empty());
+  for (std::size_t i = 0; i < fitted.size(); ++i) EXPECT_NEAR(plotted[i], fitted[i], 1e-9);
+  EXPECT_GE(plotted.front(), 0.2 - 1e-9);
+  EXPECT_LE(plotted.back(), 0.9 + 1e-9);
+
+  const auto both = run("plot --profile '" + profile + "' --fit '" + json + "' --H 0.03 --out '" +
+                        path("x.png") + "'");
+  EXPECT_EQ(both.exit_code, 2) << both.output;
+  EXPECT_NE(both.output.find("excludes"), std::string::npos) << both.output;
+  const auto missing = run("plot --profile '" + profile + "' --fit '" + path("none.json") +
+                           "' --out '" + path("y.png") + "'");
+  EXPECT_EQ(missing.exit_code, 2) << missing.output;
+  EXPECT_NE(missing.output.find("none.json: cannot open fit JSON"), std::string::npos)
+      << missing.output;
+  EXPECT_FALSE(fs::exists(path("y.png")));
+}
+
 // --- sbtool fields ------------------------------------------------------------------------------
 
 constexpr double kRot = 0.5;    // rad/s

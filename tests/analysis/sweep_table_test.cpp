@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <stdexcept>
@@ -19,6 +20,7 @@
 namespace {
 
 using namespace splitbottom;
+namespace fs = std::filesystem;
 
 class SweepFolder : public test::TempFolderTest {
  protected:
@@ -91,6 +93,37 @@ TEST_F(SweepFolder, RowsNameTheirParameterSetAndBase)
   EXPECT_CONTAINS(sweep_table_markdown({row}), "| 50 | kp500 viscous luding/fn | 1.2 ± 0.05 |");
   EXPECT_CONTAINS(sweep_table_markdown({row}), "| 0.0185 | 0.00220 | 2.5 ± 0.1 |");
   EXPECT_CONTAINS(sweep_table_csv({row}), ",0.0022,kp500 viscous luding/fn\n");
+}
+
+TEST_F(SweepFolder, AVariantIsItsKcFoldersWithTheirBase)
+{
+  // kc0 and kc50 of one variant: W_top 7.7 mm at both (the rows' top), base 2.2 mm
+  write_ok_run();
+  std::ifstream in(dir_ / "fit.json");
+  std::string fit((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  fit.insert(1, R"("base_height_m": 0.0022, )");
+  const auto variant = dir_ / "floor-test";
+  for (const char *kc : {"0", "50"}) {
+    fs::create_directories(variant / (std::string("kc") + kc));
+    std::ofstream(variant / (std::string("kc") + kc) / "fit.json") << fit;
+    fs::copy_file(dir_ / "bond.json", variant / (std::string("kc") + kc) / "bond.json");
+    std::ofstream(variant / (std::string("kc") + kc) / "scene.env")
+        << "scene=half\nkc=" << kc << "\nnp=2\n";
+  }
+  const auto v = read_variant(variant);
+  EXPECT_EQ(v.name, "floor-test");
+  ASSERT_EQ(v.rows.size(), 2u);
+  EXPECT_EQ(v.rows.front().kc_N_per_m, 0.0);
+  EXPECT_DOUBLE_EQ(v.base_height_m, 0.0022);
+  ASSERT_TRUE(v.width_ratio && v.centre_shift_m);
+  EXPECT_DOUBLE_EQ(*v.width_ratio, 1.0);
+  EXPECT_DOUBLE_EQ(*v.centre_shift_m, 0.0);
+  auto other = v;
+  other.name = "other";
+  const auto c = compare_variants({v, other}, {});
+  EXPECT_CONTAINS(comparison_markdown(c), "| floor-test | z0 2.20 mm |");
+  EXPECT_CONTAINS(comparison_csv(c), "\nfloor-test,,0.0022,yes,");
+  EXPECT_THROW(read_variant(dir_ / "none"), std::runtime_error);
 }
 
 TEST_F(SweepFolder, FailedFitsGiveTheirStatusNotNumbers)
@@ -236,7 +269,7 @@ TEST(VariantComparison, SetsVariantsAgainstTheReferenceScatter)
   EXPECT_EQ(c.reference[1].n, 0u); // gamma was not measured
   const auto md = splitbottom::comparison_markdown(c);
   EXPECT_CONTAINS(md, "| reference (mean ± sd, n) | | 2.600 ± 0.141 (2) | — |");
-  EXPECT_CONTAINS(md, "| spring | kp500 viscous luding/fn | 3.000 (+2.8 sd) |");
+  EXPECT_CONTAINS(md, "| spring | kp500 viscous luding/fn, z0 floor | 3.000 (+2.8 sd) |");
   // W_top ratio: references 1.0 and 0.875 (mean 0.9375, sd 0.0884), the variant 1.2
   EXPECT_CONTAINS(md, "1.200 (+3.0 sd)"); // (1.2 - 0.9375) / 0.0884
   EXPECT_THROW(splitbottom::compare_variants({variant("ref-a", 2.5, 2.6, 7e-3, 7e-3)}, {}),

@@ -22,6 +22,7 @@ namespace splitbottom {
 struct VariantMeasures {
   std::string name;                     // the folder's name
   std::string parameters;               // the parameter set of its runs (RunParameters::label())
+  double base_height_m = 0.0;           // z0 of its fits (the lowest kc's; 0: the floor)
   std::vector<SweepRow> rows;           // by kc, ascending
   std::optional<double> width_ratio;    // W_top(kc_hi) / W_top(kc_lo)
   std::optional<double> centre_shift_m; // Rc_top(kc_hi) - Rc_top(kc_lo)
@@ -51,10 +52,11 @@ struct Comparison {
 Comparison compare_variants(const std::vector<VariantMeasures> &references,
                             const std::vector<VariantMeasures> &others);
 
-// Markdown: one row per variant, each measure as value and, for the other variants, its
-// difference from the reference mean in units of the reference standard deviation; the
-// reference row gives mean +- sd (n).
+// Markdown: one row per variant, its set as "<parameters>, z0 <floor | z0 in mm>", each measure as
+// value and, for the other variants, its difference from the reference mean in units of the
+// reference standard deviation; the reference row gives mean +- sd (n).
 std::string comparison_markdown(const Comparison &c);
+// CSV: variant, parameters, z0_m, reference (yes/no), then the measures.
 std::string comparison_csv(const Comparison &c);
 
 } // namespace splitbottom
