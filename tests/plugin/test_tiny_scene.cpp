@@ -282,13 +282,59 @@ TEST(SceneDecks, BadKnobsStopBeforeRunning)
   auto small = fill("bad-scale", "-var scale 0.05");
   EXPECT_NE(small.exit_code, 0);
   EXPECT_TRUE(small.contains("scale = 0.05 leaves Ro - Ri")) << small.output;
+  auto count = fill("bad-count", "-var n_mobile -3");
+  EXPECT_NE(count.exit_code, 0);
+  EXPECT_TRUE(count.contains("n_mobile = -3 must be a whole number >= 0")) << count.output;
   auto deep = fill("bad-depth", "-var H0 0.05");
   EXPECT_NE(deep.exit_code, 0);
   EXPECT_TRUE(deep.contains("H/Rs = ")) << deep.output;
   EXPECT_TRUE(deep.contains("deep_ok 1")) << deep.output;
   // nothing was created: the checks come before the box
-  for (auto *run : {&neg, &small, &deep}) {
+  for (auto *run : {&neg, &small, &count, &deep}) {
     EXPECT_EQ(run->output.find("Created orthogonal box"), std::string::npos);
     EXPECT_FALSE(fs::exists(run->dir / "packing.restart"));
   }
+}
+
+// The fill's cut to a grain count (cut-to-count.lmp), on grains scattered at random in the ring:
+// the cut leaves exactly n_mobile of the grains the glue will not take below it, and the lowest
+// such height; a count the packing cannot give stops with an error naming it.
+TEST(SceneDecks, CutToCountLeavesTheRequestedMobileGrains)
+{
+  auto cut = [&](const std::string &name, int n_mobile) {
+    const std::string deck = "include " + decks + R"deck(/parameters.lmp
+units si
+atom_style sphere
+boundary f f fm
+region box block -0.12 0.12 -0.12 0.12 0 0.05 units box
+create_box 3 box
+region ring cylinder z 0 0 0.105 0.0 0.04 units box
+create_atoms 1 random 3000 12345 ring
+set group all diameter 0.002
+variable gap equal 0.2*${a0}
+variable glue_static atom (z-radius)<${gap}
+variable glue_rot atom 0
+include )deck" + decks + R"deck(/cut-to-count.lmp
+region kept block INF INF INF INF INF ${zcut} units box
+region lower block INF INF INF INF INF $(v_zcut*(1.0-1e-6)) units box
+variable free atom !v_glue_static
+group free variable free
+print "KEPT $(count(free,kept)) BELOW $(count(free,lower)) GLUED $(count(all)-count(free))"
+)deck";
+    return run_lmp(name, deck, 1, "", "-var deckdir " + decks + " -var n_mobile " +
+                                          std::to_string(n_mobile));
+  };
+  for (const int n : {1, 777, 2500}) {
+    const auto run = cut("cut-" + std::to_string(n), n);
+    ASSERT_EQ(run.exit_code, 0) << run.output;
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(run.output, m, std::regex(R"(KEPT (\d+) BELOW (\d+) GLUED (\d+))")))
+        << run.output;
+    EXPECT_EQ(std::stoi(m[1]), n);
+    EXPECT_LT(std::stoi(m[2]), n); // a little lower holds fewer: the cut is the lowest one
+    EXPECT_GT(std::stoi(m[3]), 0); // the glued grains are not counted
+  }
+  const auto too_many = cut("cut-too-many", 3000);
+  EXPECT_NE(too_many.exit_code, 0);
+  EXPECT_TRUE(too_many.contains("n_mobile = 3000 exceeds the")) << too_many.output;
 }
