@@ -321,14 +321,15 @@ variable free atom !v_glue_static
 group free variable free
 print "KEPT $(count(free,kept)) BELOW $(count(free,lower)) GLUED $(count(all)-count(free))"
 )deck";
-    return run_lmp(name, deck, 1, "", "-var deckdir " + decks + " -var n_mobile " +
-                                          std::to_string(n_mobile));
+    return run_lmp(name, deck, 1, "",
+                   "-var deckdir " + decks + " -var n_mobile " + std::to_string(n_mobile));
   };
   for (const int n : {1, 777, 2500}) {
     const auto run = cut("cut-" + std::to_string(n), n);
     ASSERT_EQ(run.exit_code, 0) << run.output;
     std::smatch m;
-    ASSERT_TRUE(std::regex_search(run.output, m, std::regex(R"(KEPT (\d+) BELOW (\d+) GLUED (\d+))")))
+    ASSERT_TRUE(
+        std::regex_search(run.output, m, std::regex(R"(KEPT (\d+) BELOW (\d+) GLUED (\d+))")))
         << run.output;
     EXPECT_EQ(std::stoi(m[1]), n);
     EXPECT_LT(std::stoi(m[2]), n); // a little lower holds fewer: the cut is the lowest one
