@@ -15,6 +15,8 @@
 #   rate1                     rotation 2 pi 0.01 rad/s (4 times slower, 4 times the steps)
 #   rate0.16                  rotation 0.01 rad/s, the paper's text (25 times the steps)
 #   long                      1.5 rad instead of 0.5
+#   count                     the paper's mobile grain count, 4 x 34518 scaled by the cell's volume
+#                             (n_mobile = 17259 at scale 1/2; a new fill)
 #   floor-s4711 floor-s1 floor-s2   the reference runs analysed with z and H from the floor
 #                             instead of the top of the glued bottom layer (no new run)
 # Resumable: a finished run (DIR/<variant>/half/kc<kc>/scene.env) is not run again, and an
@@ -31,7 +33,7 @@ runs=$root/out/screening
 results=$root/bench/results/screening
 np=2
 only=
-all_variants="ref-s4711 ref-s1 ref-s2 floor-s4711 floor-s1 floor-s2 spring luding dt25 kp110 rate1 long rate0.16"
+all_variants="ref-s4711 ref-s1 ref-s2 floor-s4711 floor-s1 floor-s2 spring luding dt25 kp110 rate1 long count rate0.16"
 while [[ $# -gt 0 ]]; do
   case $1 in
     --runs) runs=${2:?}; shift 2 ;;
@@ -59,6 +61,7 @@ knobs() {
     rate1) echo "--packing $(ref_packing) --var speedup=1" ;;
     rate0.16) echo "--packing $(ref_packing) --var speedup=0.159154943091895" ;;
     long) echo "--packing $(ref_packing) --var angle=1.5" ;;
+    count) echo "--var seed=4711 --var n_mobile=17259" ;;
     floor-s*) echo "--var seed=${1#floor-s}" ;; # the ref-s* run itself, analysed differently
     *) echo "screening: unknown variant '$1' (--list)" >&2; return 2 ;;
   esac

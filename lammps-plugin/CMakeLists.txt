@@ -7,7 +7,8 @@ add_library(ludingplugin MODULE
   gran_sub_mod_normal_luding.cpp
   granular_model_plugin.cpp
   pair_granular_plugin.cpp
-  fix_wall_gran_plugin.cpp)
+  fix_wall_gran_plugin.cpp
+  luding_collision_time.cpp)
 target_link_libraries(ludingplugin PRIVATE splitbottom::lammps_headers)
 set_target_properties(ludingplugin PROPERTIES PREFIX "" SUFFIX ".so"
   CXX_VISIBILITY_PRESET default

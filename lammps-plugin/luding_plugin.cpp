@@ -1,13 +1,15 @@
 /* ----------------------------------------------------------------------
    Split-bottom project: plugin entry point.
    Makes the "luding" normal sub model available to pair_style granular by
-   registering pair and fix styles under the built-in names.
+   registering pair and fix styles under the built-in names, and the
+   luding/collision_time command.
    GPL-2.0, as LAMMPS.
 ------------------------------------------------------------------------- */
 
 #include "lammpsplugin.h"
 
 #include "fix_wall_gran_plugin.h"
+#include "luding_collision_time.h"
 #include "pair_granular_plugin.h"
 #include "version.h"
 
@@ -16,6 +18,11 @@ using namespace LAMMPS_NS;
 static Pair *pair_granular_creator(LAMMPS *lmp)
 {
   return new PairGranularPlugin(lmp);
+}
+
+static Command *collision_time_creator(LAMMPS *lmp)
+{
+  return new LudingCollisionTime(lmp);
 }
 
 static Fix *fix_wall_gran_creator(LAMMPS *lmp, int narg, char **arg)
@@ -51,5 +58,11 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   plugin.name = "wall/gran/region";
   plugin.info = "fix wall/gran/region, rejecting plugin normal models with advice v0.1";
   plugin.creator.v2 = (lammpsplugin_factory2 *) &fix_wall_gran_region_creator;
+  (*register_plugin)(&plugin, lmp);
+
+  plugin.style = "command";
+  plugin.name = "luding/collision_time";
+  plugin.info = "collision time of the luding law's stiffest branch, for the time step v0.1";
+  plugin.creator.v1 = (lammpsplugin_factory1 *) &collision_time_creator;
   (*register_plugin)(&plugin, lmp);
 }

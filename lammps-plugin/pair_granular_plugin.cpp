@@ -551,20 +551,17 @@ void PairGranularPlugin::read_restart(FILE *fp)
 }
 
 /* ----------------------------------------------------------------------
-   collision time of the stiffest branch for the lightest pair:
+   collision time of the stiffest branch for a pair of reduced mass meff:
    t_c = pi / sqrt(k_max / m_eff - (eta / (2 m_eff))^2)
 ------------------------------------------------------------------------- */
 
-void PairGranularPlugin::report_stability()
+double PairGranularPlugin::collision_time(double meff, double &kmax_out) const
 {
-  double mlocal = INFINITY, mmin = INFINITY;
-  for (int i = 0; i < atom->nlocal; i++) mlocal = MIN(mlocal, atom->rmass[i]);
-  MPI_Allreduce(&mlocal, &mmin, 1, MPI_DOUBLE, MPI_MIN, world);
-  if (!std::isfinite(mmin) || mmin <= 0.0) return;
-  const double meff = 0.5 * mmin;
-
-  double tc_min = INFINITY, kmax_min = 0.0;
+  double tc_min = INFINITY;
+  kmax_out = 0.0;
+  if (!allocated) return tc_min;    // no pair_coeff yet: nmodels is not even set
   for (int n = 0; n < nmodels; n++) {
+    if (!models_list[n]) continue;
     auto normal = dynamic_cast<GranSubModNormalLuding *>(models_list[n]->normal_model);
     if (!normal) continue;
     const LudingLaw &law = normal->get_law();
@@ -582,9 +579,31 @@ void PairGranularPlugin::report_stability()
     const double tc = luding_collision_time(kmax, meff, eta);
     if (tc < tc_min) {
       tc_min = tc;
-      kmax_min = kmax;
+      kmax_out = kmax;
     }
   }
+  return tc_min;
+}
+
+double PairGranularPlugin::lightest_mass() const
+{
+  double mlocal = INFINITY, mmin = INFINITY;
+  for (int i = 0; i < atom->nlocal; i++) mlocal = MIN(mlocal, atom->rmass[i]);
+  MPI_Allreduce(&mlocal, &mmin, 1, MPI_DOUBLE, MPI_MIN, world);
+  return mmin;
+}
+
+/* ----------------------------------------------------------------------
+   the collision time for the lightest pair present, against the time step
+------------------------------------------------------------------------- */
+
+void PairGranularPlugin::report_stability()
+{
+  const double mmin = lightest_mass();
+  if (!std::isfinite(mmin) || mmin <= 0.0) return;
+  const double meff = 0.5 * mmin;
+  double kmax_min = 0.0;
+  const double tc_min = collision_time(meff, kmax_min);
   if (!std::isfinite(tc_min)) return;
 
   const double dt = update->dt;

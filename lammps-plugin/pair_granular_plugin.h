@@ -40,6 +40,12 @@ class PairGranularPlugin : public PairGranular {
   void write_restart(FILE *) override;
   void read_restart(FILE *) override;
 
+  // Collision time of the stiffest branch over the type pairs with a luding normal model, for a
+  // pair of reduced mass meff; kmax receives that branch's stiffness. Infinite without a luding
+  // model. Shared by the stability report and the luding/collision_time command.
+  double collision_time(double meff, double &kmax) const;
+  double lightest_mass() const;    // of the atoms present, over all ranks (inf without atoms)
+
  protected:
   double cutoff_global_setting;    // copy of the private cutoff_global, for restarts
   double reported_dt;              // time step of the last stability report

@@ -72,6 +72,78 @@ TEST_F(Box, CoefficientRestitutionDampingIsRejected)
   }
 }
 
+namespace {
+
+// the oracle, from the equation: a linear spring k on the reduced mass meff with viscous damping
+double collision_time(double k, double meff, double eta)
+{
+  return M_PI / std::sqrt(k / meff - eta * eta / (4.0 * meff * meff));
+}
+
+double variable(LammpsSession &lmp, const char *name)
+{
+  auto *p = static_cast<double *>(lammps_extract_variable(lmp.handle(), name, nullptr));
+  if (!p) throw LammpsError(std::string("no variable ") + name);
+  const double v = *p;
+  lammps_free(p);
+  return v;
+}
+
+std::string error_of_command(LammpsSession &lmp, const std::string &cmd)
+{
+  try {
+    lmp.command(cmd);
+  } catch (const LammpsError &e) {
+    return e.what();
+  }
+  return "";
+}
+
+} // namespace
+
+// The deck's time step comes from luding/collision_time: the stiffest branch of the coefficients
+// set (kp, kc, or 7/2 kt of a tangential spring), for the mass given or the lightest atom.
+TEST_F(Box, CollisionTimeIsTheStiffestBranchOfTheLaw)
+{
+  const double m = 1e-5, eta = 0.002;
+  lmp.command("pair_coeff * * luding 100 0.002 500 50 0.05 " + std::string(TwoSpheres::TAIL));
+  lmp.command("luding/collision_time tc mass 1e-5 stiffness k");
+  EXPECT_EQ(variable(lmp, "k"), 500.0);
+  EXPECT_NEAR(variable(lmp, "tc"), collision_time(500.0, m / 2, eta), 1e-15 * variable(lmp, "tc"));
+  // kc above kp, then a tangential spring above both (7/2 kt = 1050 N/m)
+  lmp.command("pair_coeff * * luding 100 0.002 500 700 0.05 " + std::string(TwoSpheres::TAIL));
+  lmp.command("luding/collision_time tc mass 1e-5 stiffness k");
+  EXPECT_EQ(variable(lmp, "k"), 700.0); // the same variables again: updated, not kept
+  EXPECT_NEAR(variable(lmp, "tc"), collision_time(700.0, m / 2, eta), 1e-15 * variable(lmp, "tc"));
+  lmp.command("pair_coeff * * luding 100 0.002 500 700 0.05 damping velocity tangential "
+              "linear_history 300 0.25 0.01");
+  lmp.command("luding/collision_time tc mass 1e-5 stiffness k");
+  EXPECT_EQ(variable(lmp, "k"), 1050.0);
+  // without a mass: the lightest atom (diameter 2.2 mm, 2000 kg/m^3)
+  lmp.command("luding/collision_time tc");
+  const double m_atom = 2000.0 * M_PI / 6.0 * std::pow(0.0022, 3);
+  EXPECT_NEAR(variable(lmp, "tc"), collision_time(1050.0, m_atom / 2, eta),
+              1e-12 * variable(lmp, "tc"));
+}
+
+TEST_F(Box, CollisionTimeNamesWhatIsMissing)
+{
+  EXPECT_NE(error_of_command(lmp, "luding/collision_time tc").find("no pair coefficients"),
+            std::string::npos);
+  lmp.command("pair_coeff * * luding 100 0.002 500 50 0.05 " + std::string(TwoSpheres::TAIL));
+  EXPECT_NE(error_of_command(lmp, "luding/collision_time tc mass -2").find("mass = -2 must be > 0"),
+            std::string::npos);
+  EXPECT_NE(
+      error_of_command(lmp, "luding/collision_time tc weight 2").find("unknown keyword weight"),
+      std::string::npos);
+  lmp.command("variable busy equal 1.0");
+  EXPECT_NE(error_of_command(lmp, "luding/collision_time busy").find("busy exists and is not"),
+            std::string::npos);
+  lmp.command("pair_style lj/cut 0.001");
+  EXPECT_NE(error_of_command(lmp, "luding/collision_time tc").find("needs pair_style granular"),
+            std::string::npos);
+}
+
 TEST_F(Box, MixingWithAnotherNormalModelNeedsExplicitCoefficients)
 {
   lmp.command("pair_coeff 1 1 luding 100 0.002 110 50 0.05 " + std::string(TwoSpheres::TAIL));

@@ -57,7 +57,7 @@ pair_style granular
 pair_coeff * * ${normal} ${tangent}
 neighbor $(0.3*v_amin) bin
 neigh_modify delay 0 every 1 check yes
-timestep ${dtime}
+include ${deckdir}/timestep.lmp
 region wall_bot plane 0 0 0 0 0 1 units box
 fix wall_bot mobile wall/gran/region ${wallmodel} region wall_bot
 )deck" + backstop +

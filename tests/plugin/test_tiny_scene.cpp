@@ -113,10 +113,10 @@ TEST_F(TinyScene, GlueAndMobileGrainsBehave)
   EXPECT_GT(rotating, 100);
 }
 
-// The deck's time step comes from its own t_c (parameters.lmp: the smallest radius the fill can
-// make); the plugin computes t_c again from the lightest grain present and the same law. They must
-// agree: the plugin's t_c is at least the deck's (no grain is lighter than the lightest possible)
-// and within a few per cent of it (the fill's smallest grain is close to a_min).
+// The deck's time step comes from the plugin's t_c for the lightest grain the fill can make
+// (timestep.lmp, luding/collision_time with m_min); the pair style reports t_c again for the
+// lightest grain present. The report's t_c is at least the deck's (no grain is lighter than the
+// lightest possible) and within a few per cent of it (the fill's smallest grain is close to a_min).
 TEST_F(TinyScene, DeckAndPluginAgreeOnTheCollisionTime)
 {
   const std::string log = screen();
