@@ -23,7 +23,8 @@
 # interrupted one continues from its last restart file; a finished run is analysed (with
 # bench/analyse-run.sh, into RESULTS/<variant>/kc<kc>/) when its analysis is missing or older.
 # Then RESULTS/compare.md and compare.csv (sbtool compare: every variant against the mean and
-# standard deviation of the ref-s* packings) and per run windows.txt/csv (sbtool windows: the
+# standard deviation of the ref-s* packings, and the variants on a reference packing as paired
+# differences from that run) and per run windows.txt/csv (sbtool windows: the
 # approach to the steady state per 0.1 rad), and RESULTS/command.txt.
 # Defaults: --runs out/screening, --results bench/results/screening. Exit 1 if a run failed.
 set -euo pipefail
@@ -88,14 +89,21 @@ for v in $variants; do
   done
 done
 # the table of effects against the scatter of the reference packings (all variants analysed so far)
-refs=() others=()
+refs=() others=() paired=()
 for d in "$results"/*/; do
   d=${d%/}
   [[ -d $d/kc0 ]] || continue
-  case $(basename "$d") in ref-s*) refs+=(--reference "$d") ;; *) others+=(--in "$d") ;; esac
+  v=$(basename "$d")
+  case $v in ref-s*) refs+=(--reference "$d") ;; *) others+=(--in "$d") ;; esac
+  # the variants on a reference run's packing, paired with that run (packing scatter drops out)
+  case $v in
+    floor-s*) paired+=(--paired "$v=ref-s${v#floor-s}") ;;
+    spring | luding | dt25 | rate1 | rate0.16 | long) paired+=(--paired "$v=ref-s4711") ;;
+  esac
 done
 if [[ ${#refs[@]} -ge 4 ]]; then
-  "$sbtool" compare "${refs[@]}" ${others[@]+"${others[@]}"} --markdown "$results/compare.md" \
+  "$sbtool" compare "${refs[@]}" ${others[@]+"${others[@]}"} ${paired[@]+"${paired[@]}"} \
+    --markdown "$results/compare.md" \
     --csv "$results/compare.csv" >/dev/null
   for d in "$results"/*/kc*/; do
     v=$(basename "$(dirname "$d")")

@@ -80,6 +80,107 @@ VariantMeasures read_variant(const fs::path &folder)
   return v;
 }
 
+namespace {
+
+Scatter scatter_of(const std::vector<double> &xs)
+{
+  Scatter s;
+  s.n = xs.size();
+  if (s.n == 0) return s;
+  double sum = 0.0;
+  for (const double x : xs) sum += x;
+  s.mean = sum / static_cast<double>(s.n);
+  if (s.n > 1) {
+    double ss = 0.0;
+    for (const double x : xs) ss += (x - s.mean) * (x - s.mean);
+    s.sd = std::sqrt(ss / static_cast<double>(s.n - 1));
+  }
+  return s;
+}
+
+std::size_t index_of(const Comparison &c, const std::string &name, const char *what)
+{
+  for (std::size_t v = 0; v < c.variants.size(); ++v)
+    if (c.variants[v].name == name) return v;
+  throw std::invalid_argument(fmt::format("paired differences: no {} '{}'", what, name));
+}
+
+} // namespace
+
+std::string variant_stem(const std::string &name)
+{
+  const auto dash = name.rfind("-s");
+  if (dash == std::string::npos || dash + 2 == name.size()) return name;
+  for (std::size_t i = dash + 2; i < name.size(); ++i)
+    if (name[i] < '0' || name[i] > '9') return name;
+  return name.substr(0, dash);
+}
+
+std::vector<PairedGroup>
+paired_differences(const Comparison &c,
+                   const std::vector<std::pair<std::string, std::string>> &pairs)
+{
+  std::vector<PairedGroup> groups;
+  for (const auto &[variant, reference] : pairs) {
+    index_of(c, variant, "variant");
+    index_of(c, reference, "reference");
+    const std::string stem = variant_stem(variant);
+    auto g = std::find_if(groups.begin(), groups.end(),
+                          [&](const PairedGroup &x) { return x.stem == stem; });
+    if (g == groups.end()) {
+      groups.push_back({stem, {}, {}});
+      g = std::prev(groups.end());
+    }
+    g->pairs.emplace_back(variant, reference);
+  }
+  for (auto &g : groups) {
+    for (std::size_t m = 0; m < c.measure_names.size(); ++m) {
+      std::vector<double> d;
+      for (const auto &[variant, reference] : g.pairs) {
+        const auto &x = c.values[index_of(c, variant, "variant")][m];
+        const auto &y = c.values[index_of(c, reference, "reference")][m];
+        if (x && y) d.push_back(*x - *y);
+      }
+      g.difference.push_back(scatter_of(d));
+    }
+  }
+  return groups;
+}
+
+std::string paired_markdown(const Comparison &c, const std::vector<PairedGroup> &groups)
+{
+  std::string s = "| paired: variant - its reference run | pairs |";
+  std::string rule = "|---|---|";
+  for (const auto &m : c.measure_names) {
+    s += " " + m + " |";
+    rule += "---|";
+  }
+  s += "\n" + rule + "\n";
+  for (const auto &g : groups) {
+    std::string names;
+    for (const auto &[variant, reference] : g.pairs)
+      names += (names.empty() ? "" : ", ") + variant + " - " + reference;
+    s += fmt::format("| {} | {} |", g.stem, names);
+    for (std::size_t m = 0; m < c.measure_names.size(); ++m) {
+      const auto &d = g.difference[m];
+      const std::string &name = c.measure_names[m];
+      if (d.n == 0) {
+        s += " — |";
+        continue;
+      }
+      std::string cell = number(d.mean, name);
+      if (cell[0] != '-') cell = "+" + cell;
+      if (d.n > 1) cell += fmt::format(" ± {} ({})", number(d.sd, name), d.n);
+      // against the packing-to-packing scatter of the references
+      const auto &r = c.reference[m];
+      if (r.n >= 2 && r.sd > 0.0) cell += fmt::format(" [{:+.1f} sd]", d.mean / r.sd);
+      s += " " + cell + " |";
+    }
+    s += "\n";
+  }
+  return s;
+}
+
 Comparison compare_variants(const std::vector<VariantMeasures> &references,
                             const std::vector<VariantMeasures> &others)
 {

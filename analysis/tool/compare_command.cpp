@@ -20,6 +20,10 @@ CLI::App *add_compare_command(CLI::App &app, CompareArgs &args)
                   "(bench/analyse-run.sh); two or more, independent packings of one set")
       ->required();
   cmd->add_option("--in", args.variants, "A variant to compare (the same layout)");
+  cmd->add_option("--paired", args.paired,
+                  "VARIANT=REFERENCE (folder names): a variant on its reference run's packing; "
+                  "adds the differences, pooled over pairs whose variants differ only in a "
+                  "trailing -s<seed>");
   cmd->add_option("--markdown", args.markdown_out, "Write the table as markdown");
   cmd->add_option("--csv", args.csv_out, "Write the table as CSV");
   return cmd;
@@ -31,7 +35,16 @@ int run_compare(const CompareArgs &args)
   for (const auto &f : args.references) references.push_back(splitbottom::read_variant(f));
   for (const auto &f : args.variants) variants.push_back(splitbottom::read_variant(f));
   const auto c = splitbottom::compare_variants(references, variants);
-  const auto md = splitbottom::comparison_markdown(c);
+  std::vector<std::pair<std::string, std::string>> pairs;
+  for (const auto &p : args.paired) {
+    const auto eq = p.find('=');
+    if (eq == std::string::npos || eq == 0 || eq + 1 == p.size())
+      throw std::invalid_argument(fmt::format("--paired '{}': want VARIANT=REFERENCE", p));
+    pairs.emplace_back(p.substr(0, eq), p.substr(eq + 1));
+  }
+  std::string md = splitbottom::comparison_markdown(c);
+  if (!pairs.empty())
+    md += "\n" + splitbottom::paired_markdown(c, splitbottom::paired_differences(c, pairs));
   fmt::print("{}", md);
   if (!args.markdown_out.empty()) open_output_file(args.markdown_out) << md;
   if (!args.csv_out.empty()) open_output_file(args.csv_out) << splitbottom::comparison_csv(c);

@@ -275,3 +275,33 @@ TEST(VariantComparison, SetsVariantsAgainstTheReferenceScatter)
   EXPECT_THROW(splitbottom::compare_variants({variant("ref-a", 2.5, 2.6, 7e-3, 7e-3)}, {}),
                std::invalid_argument);
 }
+
+TEST(VariantComparison, PairedDifferencesPoolBySeedStem)
+{
+  EXPECT_EQ(splitbottom::variant_stem("floor-s4711"), "floor");
+  EXPECT_EQ(splitbottom::variant_stem("rate1"), "rate1");
+  EXPECT_EQ(splitbottom::variant_stem("long-sx"), "long-sx");
+  EXPECT_EQ(splitbottom::variant_stem("a-s"), "a-s");
+  // beta at kc = 0: references 2.5 and 2.7 (sd 0.1414); floor adds 0.5 and 0.7 on them, rate1 0.2
+  const auto c = splitbottom::compare_variants(
+      {variant("ref-s1", 2.5, 2.6, 7e-3, 7e-3), variant("ref-s2", 2.7, 2.8, 8e-3, 7e-3)},
+      {variant("floor-s1", 3.0, 3.1, 7e-3, 7e-3), variant("floor-s2", 3.4, 3.5, 8e-3, 7e-3),
+       variant("rate1", 2.9, 2.6, 7e-3, 7e-3)});
+  const auto groups = splitbottom::paired_differences(
+      c, {{"floor-s1", "ref-s1"}, {"rate1", "ref-s2"}, {"floor-s2", "ref-s2"}});
+  ASSERT_EQ(groups.size(), 2u);
+  EXPECT_EQ(groups[0].stem, "floor");
+  ASSERT_EQ(groups[0].pairs.size(), 2u);
+  EXPECT_EQ(groups[0].difference[0].n, 2u);
+  EXPECT_NEAR(groups[0].difference[0].mean, 0.6, 1e-12);
+  EXPECT_NEAR(groups[0].difference[0].sd, std::sqrt(0.02), 1e-12);
+  EXPECT_EQ(groups[1].stem, "rate1");
+  EXPECT_NEAR(groups[1].difference[0].mean, 0.2, 1e-12);
+  EXPECT_EQ(groups[1].difference[0].sd, 0.0);
+  const auto md = splitbottom::paired_markdown(c, groups);
+  EXPECT_CONTAINS(
+      md, "| floor | floor-s1 - ref-s1, floor-s2 - ref-s2 | +0.600 ± 0.141 (2) [+4.2 sd] |");
+  EXPECT_CONTAINS(md, "| rate1 | rate1 - ref-s2 | +0.200 [+1.4 sd] |");
+  EXPECT_THROW(splitbottom::paired_differences(c, {{"floor-s3", "ref-s1"}}), std::invalid_argument);
+  EXPECT_THROW(splitbottom::paired_differences(c, {{"floor-s1", "ref-s9"}}), std::invalid_argument);
+}

@@ -52,6 +52,23 @@ struct Comparison {
 Comparison compare_variants(const std::vector<VariantMeasures> &references,
                             const std::vector<VariantMeasures> &others);
 
+// Differences between variants and the reference runs they share a packing with (a knob changed
+// on the same packing, or the same run analysed differently): the packing-to-packing scatter
+// drops out of them. Pairs whose variant names share a stem (the name without a trailing
+// "-s<digits>", e.g. floor-s1 and floor-s2) form one group: per measure the mean and sample
+// standard deviation of the differences (variant - reference) over its pairs.
+struct PairedGroup {
+  std::string stem;
+  std::vector<std::pair<std::string, std::string>> pairs; // (variant, reference) names
+  std::vector<Scatter> difference;                        // per measure of the comparison
+};
+// `pairs` name variants and references of `c`; std::invalid_argument names one it lacks.
+std::vector<PairedGroup>
+paired_differences(const Comparison &c,
+                   const std::vector<std::pair<std::string, std::string>> &pairs);
+std::string paired_markdown(const Comparison &c, const std::vector<PairedGroup> &groups);
+std::string variant_stem(const std::string &name); // "floor-s4711" -> "floor"
+
 // Markdown: one row per variant, its set as "<parameters>, z0 <floor | z0 in mm>", each measure as
 // value and, for the other variants, its difference from the reference mean in units of the
 // reference standard deviation; the reference row gives mean +- sd (n).
