@@ -15,9 +15,12 @@
 #   rate1                     rotation 2 pi 0.01 rad/s (4 times slower, 4 times the steps)
 #   rate0.16                  rotation 0.01 rad/s, the paper's text (25 times the steps)
 #   long                      1.5 rad instead of 0.5
+#   stiff-floor               a floor of 5000 N/m under the mobile grains (the reference packing):
+#                             holds the grains wedged into the glued bottom's gaps at the split
 #   count                     the paper's mobile grain count, 4 x 34518 scaled by the cell's volume
 #                             (n_mobile = 17259 at scale 1/2; a new fill)
-#   floor-s4711 floor-s1 floor-s2   the reference runs analysed with z and H from the floor
+#   base-floor-s4711 base-floor-s1 base-floor-s2
+#                             the reference runs analysed with z and H from the floor
 #                             instead of the top of the glued bottom layer (no new run)
 # Resumable: a finished run (DIR/<variant>/half/kc<kc>/scene.env) is not run again, and an
 # interrupted one continues from its last restart file; a finished run is analysed (with
@@ -34,7 +37,7 @@ runs=$root/out/screening
 results=$root/bench/results/screening
 np=2
 only=
-all_variants="ref-s4711 ref-s1 ref-s2 floor-s4711 floor-s1 floor-s2 spring luding dt25 kp110 rate1 long count rate0.16"
+all_variants="ref-s4711 ref-s1 ref-s2 base-floor-s4711 base-floor-s1 base-floor-s2 spring luding dt25 kp110 rate1 long count stiff-floor rate0.16"
 while [[ $# -gt 0 ]]; do
   case $1 in
     --runs) runs=${2:?}; shift 2 ;;
@@ -63,7 +66,8 @@ knobs() {
     rate0.16) echo "--packing $(ref_packing) --var speedup=0.159154943091895" ;;
     long) echo "--packing $(ref_packing) --var angle=1.5" ;;
     count) echo "--var seed=4711 --var n_mobile=17259" ;;
-    floor-s*) echo "--var seed=${1#floor-s}" ;; # the ref-s* run itself, analysed differently
+    stiff-floor) echo "--packing $(ref_packing) --var floor_k=5000" ;;
+    base-floor-s*) echo "--var seed=${1#base-floor-s}" ;; # the ref-s* run itself, analysed differently
     *) echo "screening: unknown variant '$1' (--list)" >&2; return 2 ;;
   esac
 }
@@ -75,7 +79,7 @@ failed=0
 for v in $variants; do
   k=$(knobs "$v") || exit 2
   # the analysis-only variants read the runs of the variant they re-analyse
-  case $v in floor-s*) runv=ref-s${v#floor-s} analysis=(--base floor) ;; *) runv=$v analysis=() ;; esac
+  case $v in base-floor-s*) runv=ref-s${v#base-floor-s} analysis=(--base floor) ;; *) runv=$v analysis=() ;; esac
   for kc in 0 50; do
     run=$runs/$runv/half/kc$kc dest=$results/$v/kc$kc
     if [[ ! -f $run/scene.env ]]; then
@@ -97,8 +101,8 @@ for d in "$results"/*/; do
   case $v in ref-s*) refs+=(--reference "$d") ;; *) others+=(--in "$d") ;; esac
   # the variants on a reference run's packing, paired with that run (packing scatter drops out)
   case $v in
-    floor-s*) paired+=(--paired "$v=ref-s${v#floor-s}") ;;
-    spring | luding | dt25 | rate1 | rate0.16 | long) paired+=(--paired "$v=ref-s4711") ;;
+    base-floor-s*) paired+=(--paired "$v=ref-s${v#base-floor-s}") ;;
+    spring | luding | dt25 | rate1 | rate0.16 | long | stiff-floor) paired+=(--paired "$v=ref-s4711") ;;
   esac
 done
 if [[ ${#refs[@]} -ge 4 ]]; then
@@ -107,7 +111,7 @@ if [[ ${#refs[@]} -ge 4 ]]; then
     --csv "$results/compare.csv" >/dev/null
   for d in "$results"/*/kc*/; do
     v=$(basename "$(dirname "$d")")
-    [[ $v != floor-s* ]] || continue # the same runs as ref-s*
+    [[ $v != base-floor-s* ]] || continue # the same runs as ref-s*
     "$sbtool" windows --run "$runs/$v/half/$(basename "$d")" --csv "$d/windows.csv" >"$d/windows.txt" 2>&1 || true
   done
 fi

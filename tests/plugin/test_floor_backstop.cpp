@@ -59,7 +59,7 @@ neighbor $(0.3*v_amin) bin
 neigh_modify delay 0 every 1 check yes
 include ${deckdir}/timestep.lmp
 region wall_bot plane 0 0 0 0 0 1 units box
-fix wall_bot mobile wall/gran/region ${wallmodel} region wall_bot
+fix wall_bot mobile wall/gran/region ${floormodel} region wall_bot
 )deck" + backstop +
          R"deck(
 fix sweep sweeper move linear 0.02 0 0
@@ -74,11 +74,12 @@ print "AMIN $(v_amin:%.10e)"
 )deck";
 }
 
-LmpRun sweep(const std::string &name, const std::string &backstop)
+LmpRun sweep(const std::string &name, const std::string &backstop, const std::string &knobs = "")
 {
   return run_lmp(name, deck(backstop), 1, "",
                  "-var plugin " SPLITBOTTOM_PLUGIN_PATH " -var deckdir " SPLITBOTTOM_SOURCE_DIR
-                 "/inputs/split-bottom");
+                 "/inputs/split-bottom " +
+                     knobs);
 }
 
 // lowest grain centre in the thermo rows (step atoms zlow)
@@ -114,4 +115,18 @@ TEST(FloorBackstop, TheDecksBackstopKeepsItAboveTheFloor)
   EXPECT_GE(low, 0.0);
   // the floor did give way (the backstop had work to do)
   EXPECT_LT(low, 0.2 * amin);
+}
+
+// The deck's floor_k knob: a floor of 5000 N/m (50 k1) holds the wedged grain by itself, with
+// its centre above half its radius (measured: 0.8 a_min), where the default floor (k1) lets it
+// through (the first test); 2 kp = 1000 N/m still lets it sink to 0.3 a_min.
+TEST(FloorBackstop, AStiffFloorHoldsTheSweptGrain)
+{
+  const auto run = sweep("stiff-floor", "", "-var floor_k 5000");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const double amin = value_of(run, "AMIN"); // m
+  EXPECT_GT(lowest_centre(run), 0.5 * amin);
+  const auto bad = sweep("bad-floor", "", "-var floor_k -1");
+  EXPECT_NE(bad.exit_code, 0);
+  EXPECT_TRUE(bad.contains("floor_k = -1 must be >= 0")) << bad.output;
 }
