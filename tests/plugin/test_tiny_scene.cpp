@@ -269,6 +269,60 @@ TEST_F(TinyScene, TwoFourAndEightRanksShearLikeOne)
   }
 }
 
+// Pairs of two glued grains leave the neighbour list (in.shear, exclude_glued): the force between
+// them acts on nothing, so every mobile grain moves exactly as when they are kept, and the
+// contact dump no longer holds such pairs.
+TEST_F(TinyScene, LeavingOutGluedPairsMovesNoGrain)
+{
+  fs::path packing;
+  for (const auto &e : fs::directory_iterator(fs::path(SPLITBOTTOM_TINY_SCENE_DIR) / "packings"))
+    if (e.path().extension() == ".restart") packing = e.path();
+  ASSERT_FALSE(packing.empty());
+  const fs::path work = scratch_dir("exclude-glued");
+  auto shear = [&](int exclude) {
+    const fs::path out = work / ("exclude" + std::to_string(exclude));
+    const std::string cmd = "env LMP=" SPLITBOTTOM_LMP " LAMMPS_PLUGIN_PATH=" SPLITBOTTOM_PLUGIN_DIR
+                            " MPIEXEC=" SPLITBOTTOM_MPIEXEC " " SPLITBOTTOM_SOURCE_DIR
+                            "/inputs/run-scene --scene tiny --kc 20 --np 2 --var angle=0.02 "
+                            "--var snapshot_every=0.02 --var restart_every=0 --var exclude_glued=" +
+                            std::to_string(exclude) + " --packing '" + packing.string() +
+                            "' --out '" + out.string() + "' > '" + out.string() + ".txt' 2>&1";
+    EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
+    return out / "tiny" / "kc20";
+  };
+  const fs::path kept = shear(0), left_out = shear(1);
+  std::vector<std::string> dumps;
+  for (const auto &e : fs::directory_iterator(kept))
+    if (e.path().filename().string().rfind("particles.", 0) == 0)
+      dumps.push_back(e.path().filename().string());
+  std::sort(dumps.begin(), dumps.end()); // particles.0.dump, then the one at 0.02 rad
+  ASSERT_EQ(dumps.size(), 2u);
+  for (const auto &name : dumps) {
+    const auto a = last_dump_frame(kept / name), b = last_dump_frame(left_out / name);
+    ASSERT_EQ(a.size(), b.size()) << name;
+    ASSERT_GT(a.size(), 500u);
+    // positions, velocities and spins to every digit the dump holds
+    EXPECT_EQ(max_rel_diff(a, b, 0, 13), 0.0) << name;
+  }
+  // glued-glued pairs in the last contact dump: some when kept, none when left out
+  auto glued_pairs = [&](const fs::path &dir) {
+    std::string last;
+    for (const auto &e : fs::directory_iterator(dir))
+      if (e.path().filename().string().rfind("contacts.", 0) == 0 &&
+          e.path().filename().string() != "contacts.0.dump")
+        last = e.path().string();
+    std::map<int, int> type;
+    for (const auto &row : last_dump_frame(dir / dumps.back()))
+      type[static_cast<int>(row[0])] = static_cast<int>(row[1]);
+    int n = 0;
+    for (const auto &row : last_dump_frame(last))
+      n += type[static_cast<int>(row[0])] != 1 && type[static_cast<int>(row[1])] != 1;
+    return n;
+  };
+  EXPECT_GT(glued_pairs(kept), 100);
+  EXPECT_EQ(glued_pairs(left_out), 0);
+}
+
 TEST(SceneDecks, BadKnobsStopBeforeRunning)
 {
   const std::string args = "-var deckdir " + decks + " -var plugin none";
