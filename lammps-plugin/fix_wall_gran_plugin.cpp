@@ -35,4 +35,9 @@ FixWallGranPlugin::FixWallGranPlugin(LAMMPS *lmp, int narg, char **arg) :
 FixWallGranRegionPlugin::FixWallGranRegionPlugin(LAMMPS *lmp, int narg, char **arg) :
     FixWallGranRegion(lmp, narg, reject_plugin_models(lmp, narg, arg))
 {
+  // A dynamic group of the grains near the wall (the split-bottom deck's) saves the distance test
+  // for all others. The per-atom wall history is kept for every atom and cleared when a contact
+  // ends inside the group; an atom touching the wall lies in the region that defines the group,
+  // so it cannot leave it while in contact, and one that enters is not in contact yet.
+  dynamic_group_allow = 1;
 }

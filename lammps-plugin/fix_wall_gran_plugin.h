@@ -1,6 +1,7 @@
 /* -*- c++ -*- ----------------------------------------------------------
    Split-bottom project: fix wall/gran and wall/gran/region that explain
-   why the plugin's normal models are not available for walls.
+   why the plugin's normal models are not available for walls;
+   wall/gran/region on a dynamic group.
    GPL-2.0, as LAMMPS.
 ------------------------------------------------------------------------- */
 
@@ -12,7 +13,8 @@
 
 namespace LAMMPS_NS {
 
-// Registered under the built-in names. The built-in classes build their GranularModel and size their
+// Registered under the built-in names. wall/gran/region also accepts a dynamic group (the grains
+// near the wall) when the group's region contains every point within reach of the wall. The built-in classes build their GranularModel and size their
 // per-atom history in the constructor, from the stock table of sub models, so a plugin model cannot
 // be swapped in afterwards. Without these classes LAMMPS would answer "Illegal model type luding".
 class FixWallGranPlugin : public FixWallGran {

@@ -269,28 +269,35 @@ TEST_F(TinyScene, TwoFourAndEightRanksShearLikeOne)
   }
 }
 
-// Pairs of two glued grains leave the neighbour list (in.shear, exclude_glued): the force between
-// them acts on nothing, so every mobile grain moves exactly as when they are kept, and the
-// contact dump no longer holds such pairs.
-TEST_F(TinyScene, LeavingOutGluedPairsMovesNoGrain)
+// The shear's two shortcuts, both on by default: pairs of two glued grains leave the neighbour
+// list (exclude_glued: the force between them acts on nothing), and the walls act on a group of
+// the grains near them renewed every 10 steps (wall_every), not on every mobile grain. Every
+// mobile grain moves exactly as without them, and the contact dump no longer holds glued pairs.
+TEST_F(TinyScene, ShortcutsMoveNoGrain)
 {
   fs::path packing;
   for (const auto &e : fs::directory_iterator(fs::path(SPLITBOTTOM_TINY_SCENE_DIR) / "packings"))
     if (e.path().extension() == ".restart") packing = e.path();
   ASSERT_FALSE(packing.empty());
-  const fs::path work = scratch_dir("exclude-glued");
-  auto shear = [&](int exclude) {
-    const fs::path out = work / ("exclude" + std::to_string(exclude));
-    const std::string cmd = "env LMP=" SPLITBOTTOM_LMP " LAMMPS_PLUGIN_PATH=" SPLITBOTTOM_PLUGIN_DIR
-                            " MPIEXEC=" SPLITBOTTOM_MPIEXEC " " SPLITBOTTOM_SOURCE_DIR
-                            "/inputs/run-scene --scene tiny --kc 20 --np 2 --var angle=0.02 "
-                            "--var snapshot_every=0.02 --var restart_every=0 --var exclude_glued=" +
-                            std::to_string(exclude) + " --packing '" + packing.string() +
-                            "' --out '" + out.string() + "' > '" + out.string() + ".txt' 2>&1";
+  const fs::path work = scratch_dir("shortcuts");
+  auto shear = [&](int shortcuts) {
+    const fs::path out = work / ("shortcuts" + std::to_string(shortcuts));
+    const std::string cmd =
+        "env LMP=" SPLITBOTTOM_LMP " LAMMPS_PLUGIN_PATH=" SPLITBOTTOM_PLUGIN_DIR
+        " MPIEXEC=" SPLITBOTTOM_MPIEXEC " " SPLITBOTTOM_SOURCE_DIR
+        "/inputs/run-scene --scene tiny --kc 20 --np 2 --var angle=0.02 "
+        "--var snapshot_every=0.02 --var restart_every=0 " +
+        std::string(shortcuts ? "" : "--var exclude_glued=0 --var wall_every=0 ") + "--packing '" +
+        packing.string() + "' --out '" + out.string() + "' > '" + out.string() + ".txt' 2>&1";
     EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
     return out / "tiny" / "kc20";
   };
   const fs::path kept = shear(0), left_out = shear(1);
+  {
+    std::ifstream in(left_out / "log.0.lammps");
+    const std::string log{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    EXPECT_NE(log.find("dynamic mobile region near_bot"), std::string::npos); // the shortcut ran
+  }
   std::vector<std::string> dumps;
   for (const auto &e : fs::directory_iterator(kept))
     if (e.path().filename().string().rfind("particles.", 0) == 0)
