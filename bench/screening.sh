@@ -22,6 +22,9 @@
 #   base-floor-s4711 base-floor-s1 base-floor-s2
 #                             the reference runs analysed with z and H from the floor
 #                             instead of the top of the glued bottom layer (no new run)
+#   range-s4711 range-s1 range-s2
+#                             the reference runs fitted over the paper's z/H ranges (Table I:
+#                             0.1-1 at Bo = 0, 0.1-0.6 above Bo = 2) instead of 0.1-0.9 (no new run)
 # Resumable: a finished run (DIR/<variant>/half/kc<kc>/scene.env) is not run again, and an
 # interrupted one continues from its last restart file; a finished run is analysed (with
 # bench/analyse-run.sh, into RESULTS/<variant>/kc<kc>/) when its analysis is missing or older.
@@ -37,7 +40,7 @@ runs=$root/out/screening
 results=$root/bench/results/screening
 np=2
 only=
-all_variants="ref-s4711 ref-s1 ref-s2 base-floor-s4711 base-floor-s1 base-floor-s2 spring luding dt25 kp110 rate1 long count stiff-floor rate0.16"
+all_variants="ref-s4711 ref-s1 ref-s2 base-floor-s4711 base-floor-s1 base-floor-s2 range-s4711 range-s1 range-s2 spring luding dt25 kp110 rate1 long count stiff-floor rate0.16"
 while [[ $# -gt 0 ]]; do
   case $1 in
     --runs) runs=${2:?}; shift 2 ;;
@@ -68,6 +71,7 @@ knobs() {
     count) echo "--var seed=4711 --var n_mobile=17259" ;;
     stiff-floor) echo "--packing $(ref_packing) --var floor_k=5000" ;;
     base-floor-s*) echo "--var seed=${1#base-floor-s}" ;; # the ref-s* run itself, analysed differently
+    range-s*) echo "--var seed=${1#range-s}" ;;
     *) echo "screening: unknown variant '$1' (--list)" >&2; return 2 ;;
   esac
 }
@@ -79,8 +83,17 @@ failed=0
 for v in $variants; do
   k=$(knobs "$v") || exit 2
   # the analysis-only variants read the runs of the variant they re-analyse
-  case $v in base-floor-s*) runv=ref-s${v#base-floor-s} analysis=(--base floor) ;; *) runv=$v analysis=() ;; esac
+  case $v in
+    base-floor-s*) runv=ref-s${v#base-floor-s} ;;
+    range-s*) runv=ref-s${v#range-s} ;;
+    *) runv=$v ;;
+  esac
   for kc in 0 50; do
+    case $v in
+      base-floor-s*) analysis=(--base floor) ;;
+      range-s*) analysis=(--zmax "$([[ $kc == 0 ]] && echo 1.0 || echo 0.6)") ;; # Bo 0 and 2.9
+      *) analysis=() ;;
+    esac
     run=$runs/$runv/half/kc$kc dest=$results/$v/kc$kc
     if [[ ! -f $run/scene.env ]]; then
       # shellcheck disable=SC2086
@@ -102,6 +115,7 @@ for d in "$results"/*/; do
   # the variants on a reference run's packing, paired with that run (packing scatter drops out)
   case $v in
     base-floor-s*) paired+=(--paired "$v=ref-s${v#base-floor-s}") ;;
+    range-s*) paired+=(--paired "$v=ref-s${v#range-s}") ;;
     spring | luding | dt25 | rate1 | rate0.16 | long | stiff-floor) paired+=(--paired "$v=ref-s4711") ;;
   esac
 done
@@ -111,7 +125,7 @@ if [[ ${#refs[@]} -ge 4 ]]; then
     --csv "$results/compare.csv" >/dev/null
   for d in "$results"/*/kc*/; do
     v=$(basename "$(dirname "$d")")
-    [[ $v != base-floor-s* ]] || continue # the same runs as ref-s*
+    [[ $v != base-floor-s* && $v != range-s* ]] || continue # the same runs as ref-s*
     "$sbtool" windows --run "$runs/$v/half/$(basename "$d")" --csv "$d/windows.csv" >"$d/windows.txt" 2>&1 || true
   done
 fi

@@ -156,6 +156,19 @@ void read_forces(const fs::path &file, SweepRow &row)
 
 } // namespace
 
+std::optional<Measured> width_at(const std::vector<BandPoint> &rows, double z_over_H)
+{
+  for (std::size_t k = 1; k < rows.size(); ++k) {
+    const BandPoint &lo = rows[k - 1], &hi = rows[k];
+    if (!(lo.z_over_H <= z_over_H && z_over_H <= hi.z_over_H)) continue;
+    const double span = hi.z_over_H - lo.z_over_H;
+    const double t = span > 0.0 ? (z_over_H - lo.z_over_H) / span : 0.0;
+    return Measured{(1.0 - t) * lo.W_m.value + t * hi.W_m.value,
+                    std::hypot((1.0 - t) * lo.W_m.error, t * hi.W_m.error)};
+  }
+  return std::nullopt;
+}
+
 SweepRow read_sweep_row(const fs::path &folder)
 {
   SweepRow row;
@@ -210,6 +223,7 @@ SweepRow read_sweep_row(const fs::path &folder)
   }
   std::sort(row.rows.begin(), row.rows.end(),
             [](const BandPoint &a, const BandPoint &b) { return a.z_over_H < b.z_over_H; });
+  row.W_mid_m = width_at(row.rows, kPaperWidthHeight);
   row.unger_status = status_of(fit.value("unger", nlohmann::json{}), fit_file, "unger");
   row.beta = parameter(fit["unger"], "beta", fit_file);
   row.ries_status = status_of(fit.value("ries", nlohmann::json{}), fit_file, "ries");
@@ -248,17 +262,17 @@ SweepRow read_sweep_row(const fs::path &folder)
 std::string sweep_table_markdown(const std::vector<SweepRow> &rows)
 {
   std::string s = "| kc (N/m) | set | Bo | A1 | A2 | H (m) | z0 (m) | beta | z/H range | Wtop (m) "
-                  "| gamma | (Rs - Rc)/d top | W/d top | shear (core s) |\n";
-  s += "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+                  "| gamma | W at z/H 0.6 (m) | (Rs - Rc)/d top | W/d top | shear (core s) |\n";
+  s += "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto &r : by_kc(rows))
     s += fmt::format("| {:g} | {} | {} | {} | {} | {:.4f} | {:.5f} | {} | {:g}-{:g} | {} | {} | {} "
-                     "| {} | {:.0f} |\n",
+                     "| {} | {} | {:.0f} |\n",
                      r.kc_N_per_m, r.parameters.empty() ? "-" : r.parameters,
                      r.bond_number ? pm(r.bond_number) : r.bond_status, pm(r.A1), pm(r.A2), r.H_m,
                      r.base_height_m, r.beta ? pm(r.beta) : r.unger_status, r.zmin_over_H,
                      r.zmax_over_H, r.Wtop_m ? pm(r.Wtop_m) : r.ries_status,
-                     r.gamma ? pm(r.gamma) : r.ries_status, pm(shift_in_diameters(r)),
-                     pm(width_in_diameters(r)), r.shear_core_seconds);
+                     r.gamma ? pm(r.gamma) : r.ries_status, pm(r.W_mid_m),
+                     pm(shift_in_diameters(r)), pm(width_in_diameters(r)), r.shear_core_seconds);
   return s;
 }
 
@@ -284,17 +298,17 @@ std::string sweep_table_csv(const std::vector<SweepRow> &rows)
       "beta,beta_err,Wtop_m,Wtop_err_m,gamma,gamma_err,top_z_over_H,Rc_top_m,"
       "Rc_top_err_m,W_top_m,W_top_err_m,unger_status,ries_status,bond_status,"
       "shear_core_seconds,force_layers,force_ratio_to_shaebani,attractive_fraction,alpha,"
-      "alpha_err,f0,f0_err,source,base_height_m,parameters\n";
+      "alpha_err,f0,f0_err,source,base_height_m,parameters,W_mid_m,W_mid_err_m\n";
   for (const auto &r : by_kc(rows))
     s += fmt::format(
         "{:g},{},{},{},{:.10g},{:.10g},{:.10g},{:g},{:g},{},{},{},{:.6g},{},{},{},{},{},"
-        "{:.1f},{},{:.6g},{:.6g},{},{},{},{:.10g},{}\n",
+        "{:.1f},{},{:.6g},{:.6g},{},{},{},{:.10g},{},{}\n",
         r.kc_N_per_m, csv_pair(r.bond_number), csv_pair(r.A1), csv_pair(r.A2), r.H_m, r.Rs_m,
         r.mean_diameter_m, r.zmin_over_H, r.zmax_over_H, csv_pair(r.beta), csv_pair(r.Wtop_m),
         csv_pair(r.gamma), r.top_z_over_H, csv_pair(r.Rc_top_m), csv_pair(r.W_top_m),
         r.unger_status, r.ries_status, r.bond_status, r.shear_core_seconds, r.force_layers,
         r.force_ratio_to_shaebani, r.attractive_fraction, csv_pair(r.tail_alpha),
-        csv_pair(r.tail_f0), r.source, r.base_height_m, r.parameters);
+        csv_pair(r.tail_f0), r.source, r.base_height_m, r.parameters, csv_pair(r.W_mid_m));
   return s;
 }
 

@@ -18,7 +18,7 @@ std::optional<double> value_of(const std::optional<Measured> &m)
 }
 
 // The measures of one kc row, in the order of measure_suffixes.
-const char *const kMeasures[] = {"beta", "gamma", "Wtop", "Rc_top", "W_top"};
+const char *const kMeasures[] = {"beta", "gamma", "Wtop", "Rc_top", "W_top", "W_0.6"};
 
 std::optional<double> measure(const SweepRow &r, std::size_t k)
 {
@@ -31,8 +31,10 @@ std::optional<double> measure(const SweepRow &r, std::size_t k)
     return value_of(r.Wtop_m);
   case 3:
     return value_of(r.Rc_top_m);
-  default:
+  case 4:
     return value_of(r.W_top_m);
+  default:
+    return value_of(r.W_mid_m);
   }
 }
 
@@ -48,7 +50,8 @@ std::string number(std::optional<double> v, const std::string &name)
   if (!v) return "—";
   // lengths in mm
   const bool length = name.find("Wtop") == 0 || name.find("Rc_top") == 0 ||
-                      name.find("W_top@") == 0 || name == "Rc_top shift";
+                      name.find("W_top@") == 0 || name.find("W_0.6@") == 0 ||
+                      name == "Rc_top shift";
   return length ? fmt::format("{:.2f}", 1e3 * *v) : fmt::format("{:.3f}", *v);
 }
 
@@ -77,6 +80,10 @@ VariantMeasures read_variant(const fs::path &folder)
     v.width_ratio = hi.W_top_m->value / lo.W_top_m->value;
   if (v.rows.size() >= 2 && lo.Rc_top_m && hi.Rc_top_m)
     v.centre_shift_m = hi.Rc_top_m->value - lo.Rc_top_m->value;
+  if (v.rows.size() >= 2 && lo.W_mid_m && hi.W_mid_m && lo.W_mid_m->value > 0.0)
+    v.mid_width_ratio = hi.W_mid_m->value / lo.W_mid_m->value;
+  if (v.rows.size() >= 2 && lo.Wtop_m && hi.W_mid_m && lo.Wtop_m->value > 0.0)
+    v.paper_width_ratio = hi.W_mid_m->value / lo.Wtop_m->value;
   return v;
 }
 
@@ -193,6 +200,8 @@ Comparison compare_variants(const std::vector<VariantMeasures> &references,
     for (const char *m : kMeasures) c.measure_names.push_back(fmt::format("{}@kc{:g}", m, kc));
   c.measure_names.push_back("W_top ratio");
   c.measure_names.push_back("Rc_top shift");
+  c.measure_names.push_back("W_0.6 ratio");
+  c.measure_names.push_back("paper W ratio");
   c.n_reference = references.size();
   c.variants = references;
   c.variants.insert(c.variants.end(), others.begin(), others.end());
@@ -205,6 +214,8 @@ Comparison compare_variants(const std::vector<VariantMeasures> &references,
     }
     values.push_back(v.width_ratio);
     values.push_back(v.centre_shift_m);
+    values.push_back(v.mid_width_ratio);
+    values.push_back(v.paper_width_ratio);
     c.values.push_back(std::move(values));
   }
   for (std::size_t m = 0; m < c.measure_names.size(); ++m) {

@@ -69,12 +69,19 @@ TEST_F(SweepFolder, ReadsTheTableIRow)
   EXPECT_DOUBLE_EQ(row.A2->error, 0.003);
   ASSERT_EQ(row.rows.size(), 2u);
   EXPECT_DOUBLE_EQ(row.rows.front().z_over_H, 0.5); // sorted bottom to top
+  // W at z/H = 0.6, a third of the way from the row at 0.5 (6.0 mm) to the one at 0.8 (7.7 mm)
+  ASSERT_TRUE(row.W_mid_m);
+  EXPECT_NEAR(row.W_mid_m->value, 0.006 + (0.0077 - 0.006) / 3.0, 1e-15);
+  EXPECT_NEAR(row.W_mid_m->error, 2e-4 * std::sqrt(5.0) / 3.0, 1e-15);
+  EXPECT_FALSE(width_at(row.rows, 0.9));
+  EXPECT_FALSE(width_at(row.rows, 0.4));
+  EXPECT_DOUBLE_EQ(width_at(row.rows, 0.8)->value, 0.0077);
 
   const auto md = sweep_table_markdown({row});
   EXPECT_CONTAINS(md, "| 50 | - | 1.2 ± 0.05 | 0.51 ± 0.002 | 0.49 ± 0.003 | 0.0185 | 0.00000 | "
                       "2.5 ± 0.1 | 0.1-0.9 | 0.0078 ± 0.0001 | 0.6 ± 0.05 |");
   // (Rs - Rc)/d = (0.0425 - 0.0395)/0.0025 = 1.2, W/d = 0.0077/0.0025 = 3.08
-  EXPECT_CONTAINS(md, "| 1.2 ± 0.04 | 3.08 ± 0.08 | 200 |");
+  EXPECT_CONTAINS(md, "| 0.6 ± 0.05 | 0.006567 ± 0.00015 | 1.2 ± 0.04 | 3.08 ± 0.08 | 200 |");
   const auto csv = sweep_table_csv({row});
   EXPECT_CONTAINS(csv, "\n50,1.2,0.05,0.51,0.002,0.49,0.003,0.0185,0.0425,0.0025,0.1,0.9,2.5,0.1,");
 }
@@ -92,7 +99,7 @@ TEST_F(SweepFolder, RowsNameTheirParameterSetAndBase)
   EXPECT_DOUBLE_EQ(row.base_height_m, 0.0022);
   EXPECT_CONTAINS(sweep_table_markdown({row}), "| 50 | kp500 viscous luding/fn | 1.2 ± 0.05 |");
   EXPECT_CONTAINS(sweep_table_markdown({row}), "| 0.0185 | 0.00220 | 2.5 ± 0.1 |");
-  EXPECT_CONTAINS(sweep_table_csv({row}), ",0.0022,kp500 viscous luding/fn\n");
+  EXPECT_CONTAINS(sweep_table_csv({row}), ",0.0022,kp500 viscous luding/fn,0.006566666667,");
 }
 
 TEST_F(SweepFolder, AVariantIsItsKcFoldersWithTheirBase)
@@ -118,6 +125,10 @@ TEST_F(SweepFolder, AVariantIsItsKcFoldersWithTheirBase)
   ASSERT_TRUE(v.width_ratio && v.centre_shift_m);
   EXPECT_DOUBLE_EQ(*v.width_ratio, 1.0);
   EXPECT_DOUBLE_EQ(*v.centre_shift_m, 0.0);
+  ASSERT_TRUE(v.mid_width_ratio && v.paper_width_ratio);
+  EXPECT_DOUBLE_EQ(*v.mid_width_ratio, 1.0);
+  // the paper's ratio: W at z/H = 0.6 at the highest kc over Ries' Wtop at the lowest
+  EXPECT_NEAR(*v.paper_width_ratio, (0.006 + 0.0017 / 3.0) / 0.0078, 1e-12);
   auto other = v;
   other.name = "other";
   const auto c = compare_variants({v, other}, {});
@@ -262,7 +273,7 @@ TEST(VariantComparison, SetsVariantsAgainstTheReferenceScatter)
       {variant("spring", 3.0, 2.7, 7.5e-3, 9e-3)});
   ASSERT_EQ(c.kcs, (std::vector<double>{0.0, 50.0}));
   EXPECT_EQ(c.measure_names.front(), "beta@kc0");
-  EXPECT_EQ(c.measure_names.back(), "Rc_top shift");
+  EXPECT_EQ(c.measure_names.back(), "paper W ratio");
   EXPECT_EQ(c.reference[0].n, 2u);
   EXPECT_NEAR(c.reference[0].mean, 2.6, 1e-12);
   EXPECT_NEAR(c.reference[0].sd, std::sqrt(0.02), 1e-12);

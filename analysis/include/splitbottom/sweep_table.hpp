@@ -47,6 +47,11 @@ struct ForceLayer {
   std::array<Direction, 3> directions{};
 };
 
+// The erf width W [m] at z/H by linear interpolation between the two fitted rows around it (rows
+// sorted bottom to top), its error from theirs as independent; nullopt outside the rows.
+std::optional<Measured> width_at(const std::vector<BandPoint> &rows, double z_over_H);
+constexpr double kPaperWidthHeight = 0.6; // z/H of the paper's Wtop above Bo = 1
+
 struct SweepRow {
   std::string source; // the folder read
   std::string scene;
@@ -68,6 +73,9 @@ struct SweepRow {
   std::optional<Measured> Wtop_m, gamma; // Ries
   std::string ries_status;
   std::vector<BandPoint> rows; // every row whose erf fit succeeded, bottom to top
+  // W at z/H = 0.6, where the paper finds the width saturating above Bo = 1 and takes it as its
+  // Wtop there (linear between the two fitted rows around it; empty when 0.6 is not bracketed)
+  std::optional<Measured> W_mid_m;
   // From forces.json, over its layers except the lowest (next to the glued bottom): the
   // contact-weighted mean of <f> / <f>_Shaebani and of the attractive fraction, and the
   // inverse-variance weighted mean of the tail parameters of the layers whose tail fit is ok.

@@ -16,16 +16,20 @@
 
 namespace splitbottom {
 
-// The measures compared, per kc: beta, gamma, Wtop [m] (Ries), Rc and W at the top [m]; and with
-// the lowest (kc_lo) and highest (kc_hi) kc of the variant: W_top(kc_hi) / W_top(kc_lo) and
-// Rc_top(kc_hi) - Rc_top(kc_lo) [m].
+// The measures compared, per kc: beta, gamma, Wtop [m] (Ries), Rc and W at the top [m], W at
+// z/H = 0.6 [m]; and with the lowest (kc_lo) and highest (kc_hi) kc of the variant:
+// W_top(kc_hi) / W_top(kc_lo), Rc_top(kc_hi) - Rc_top(kc_lo) [m], W_0.6(kc_hi) / W_0.6(kc_lo),
+// and the paper's ratio W_0.6(kc_hi) / Wtop(kc_lo) (its Table I: Wtop from Ries' law at Bo = 0,
+// the width at z/H = 0.6 above Bo = 1).
 struct VariantMeasures {
-  std::string name;                     // the folder's name
-  std::string parameters;               // the parameter set of its runs (RunParameters::label())
-  double base_height_m = 0.0;           // z0 of its fits (the lowest kc's; 0: the floor)
-  std::vector<SweepRow> rows;           // by kc, ascending
-  std::optional<double> width_ratio;    // W_top(kc_hi) / W_top(kc_lo)
-  std::optional<double> centre_shift_m; // Rc_top(kc_hi) - Rc_top(kc_lo)
+  std::string name;                        // the folder's name
+  std::string parameters;                  // the parameter set of its runs (RunParameters::label())
+  double base_height_m = 0.0;              // z0 of its fits (the lowest kc's; 0: the floor)
+  std::vector<SweepRow> rows;              // by kc, ascending
+  std::optional<double> width_ratio;       // W_top(kc_hi) / W_top(kc_lo)
+  std::optional<double> centre_shift_m;    // Rc_top(kc_hi) - Rc_top(kc_lo)
+  std::optional<double> mid_width_ratio;   // W_0.6(kc_hi) / W_0.6(kc_lo)
+  std::optional<double> paper_width_ratio; // W_0.6(kc_hi) / Wtop(kc_lo), as Table I
 };
 
 // Reads <folder>/kc*/ (each a folder read_sweep_row reads). Throws std::runtime_error naming the
