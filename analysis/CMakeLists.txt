@@ -89,6 +89,7 @@ add_executable(sbtool
   tool/plot_command.cpp
   tool/snapshot_command.cpp
   tool/stability_command.cpp
+  tool/thermo_command.cpp
   tool/stress_command.cpp
   tool/synth_command.cpp
   tool/table_command.cpp

@@ -187,9 +187,13 @@ run $steps
 DECK
 }
 
-# column k of the last thermo line of the last run: 3 contacts (summed over atoms, so each twice), 4 max fx
-thermo_last() { awk -v k="$2" '/^ *Step/ {s=1; next} s && NF == 4 && $1 ~ /^[0-9]+$/ {c=$k} /^Loop time/ {s=0} END {print c}' "$1"; }
-n_neigh() { awk '/^Total # of neighbors/ {n=$NF} END {print n}' "$1"; }
+# the last thermo row of a log: contacts (summed over atoms, so each twice), max fx, and the
+# neighbour pairs; LIGGGHTS names the computes' columns without the c_
+sanity() {
+  local prefix=c_
+  [[ $1 == lammps_* ]] || prefix=
+  "$SBTOOL" thermo --log "$(last "$1")" --column "${prefix}contacts" --column "${prefix}fmax" --neighbors
+}
 
 run_model() { # name spec round
   local log=$out/log.ll.$1.$3
@@ -227,7 +231,7 @@ mkdir -p "$here/results"
   echo "# on a grain then (a check that each pair style exerts the same forces)"
   printf '%-16s %10s %10s %11s\n' label neighbors contacts max_fx_N
   for m in "${order[@]}"; do
-    printf '%-16s %10s %10s %11s\n' "$m" "$(n_neigh "$(last "$m")")" "$(thermo_last "$(last "$m")" 3)" \
-      "$(thermo_last "$(last "$m")" 4)"
+    read -r contacts fmax neighbors < <(sanity "$m")
+    printf '%-16s %10s %10s %11s\n' "$m" "$neighbors" "$contacts" "$fmax"
   done
 } | tee "$here/results/liggghts-luding-np$np$([[ $kc == 0 ]] || echo "-kc$kc").txt"

@@ -44,6 +44,13 @@ std::optional<double> ThermoLog::max_of(std::string_view name) const
   return m;
 }
 
+std::optional<double> ThermoLog::last_of(std::string_view name) const
+{
+  const auto k = column(name);
+  if (!k || rows.empty()) return std::nullopt;
+  return rows.back()[*k];
+}
+
 ThermoLog read_thermo_log(const std::filesystem::path &file)
 {
   std::ifstream in(file);
@@ -61,6 +68,17 @@ ThermoLog read_thermo_log(const std::filesystem::path &file)
     }
     if (line.rfind("WARNING", 0) == 0) {
       log.warnings.push_back(line);
+      continue;
+    }
+    if (line.rfind("Total # of neighbors", 0) == 0) {
+      const auto eq = line.find('=');
+      if (eq != std::string::npos) {
+        std::string_view rest(line);
+        rest.remove_prefix(eq + 1);
+        detail::split_words(rest, words);
+        if (!words.empty())
+          if (const auto n = thermo_number(words[0])) log.neighbors = *n;
+      }
       continue;
     }
     if (line.rfind("Loop time", 0) == 0) {

@@ -239,6 +239,14 @@ struct StabilityArgs {
   std::string out;
 };
 CLI::App *add_stability_command(CLI::App &app, StabilityArgs &args);
+
+struct ThermoArgs {
+  std::string log;
+  std::vector<std::string> columns;
+  bool max = false, neighbors = false;
+};
+CLI::App *add_thermo_command(CLI::App &app, ThermoArgs &args);
+int run_thermo(const ThermoArgs &args);
 int run_stability(const StabilityArgs &args);
 
 struct TimingArgs {

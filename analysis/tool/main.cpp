@@ -35,6 +35,7 @@ int main(int argc, char **argv)
   sbtool::AccuracyArgs accuracy_args;
   sbtool::FloorArgs floor_args;
   sbtool::StabilityArgs stability_args;
+  sbtool::ThermoArgs thermo_args;
   sbtool::TimingArgs timing_args;
   auto *convert = sbtool::add_convert_command(app, convert_args);
   auto *fields = sbtool::add_fields_command(app, fields_args);
@@ -53,6 +54,7 @@ int main(int argc, char **argv)
   auto *accuracy = sbtool::add_accuracy_command(app, accuracy_args);
   auto *floor = sbtool::add_floor_command(app, floor_args);
   auto *stability = sbtool::add_stability_command(app, stability_args);
+  auto *thermo = sbtool::add_thermo_command(app, thermo_args);
   auto *timing = sbtool::add_timing_command(app, timing_args);
 
   try {
@@ -81,6 +83,7 @@ int main(int argc, char **argv)
     if (*accuracy) return sbtool::run_accuracy(accuracy_args);
     if (*floor) return sbtool::run_floor(floor_args);
     if (*stability) return sbtool::run_stability(stability_args);
+    if (*thermo) return sbtool::run_thermo(thermo_args);
     if (*timing) return sbtool::run_timing(timing_args);
   } catch (const std::exception &e) {
     fmt::print(stderr, "sbtool: error: {}\n", e.what());

@@ -134,6 +134,23 @@ TEST_F(SbtoolCli, TimingSetsLabelsAgainstTheReference)
   EXPECT_EQ(run("timing --log " + path("slow.log")).exit_code, 2); // no label
 }
 
+TEST_F(SbtoolCli, ThermoPrintsTheAskedColumnsOfTheLastRun)
+{
+  std::ofstream(dir_ / "run.log") << "Step Atoms c_contacts c_fmax\n0 10 4 0.5\n10 10 6 0.25\n"
+                                     "Loop time of 1 on 1 procs for 10 steps with 10 atoms\n"
+                                     "Total # of neighbors = 77\n";
+  auto r =
+      run("thermo --log " + path("run.log") + " --column c_fmax --column c_contacts --neighbors");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(r.output, "0.25 6 77\n");
+  r = run("thermo --log " + path("run.log") + " --column c_fmax --max");
+  EXPECT_EQ(r.output, "0.5\n");
+  r = run("thermo --log " + path("run.log") + " --column c_other");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_CONTAINS(r.output, "no thermo column 'c_other' (the last header has: Step Atoms");
+  EXPECT_EQ(run("thermo --log " + path("none.log") + " --column Step").exit_code, 2);
+}
+
 TEST_F(SbtoolCli, TableCollectsFittedRuns)
 {
   // two "runs" of a sweep: synthetic profiles with beta 2.5 and 2.2, fitted by sbtool fit

@@ -59,6 +59,9 @@ TEST_F(ScreenFolder, ThermoRowsByColumnAndHowTheRunEnded)
   EXPECT_EQ(*log.column("c_kem"), 4u);
   EXPECT_DOUBLE_EQ(*log.max_of("c_kem"), 3e-9);
   EXPECT_FALSE(log.max_of("c_other"));
+  EXPECT_DOUBLE_EQ(*log.last_of("c_kem"), 2e-9);
+  EXPECT_FALSE(log.last_of("c_other"));
+  EXPECT_FALSE(log.neighbors);
   EXPECT_TRUE(log.completed);
   EXPECT_FALSE(log.error);
   ASSERT_EQ(log.warnings.size(), 1u);
@@ -71,6 +74,15 @@ TEST_F(ScreenFolder, ThermoRowsByColumnAndHowTheRunEnded)
   ASSERT_TRUE(log.error);
   EXPECT_EQ(*log.error, "ERROR: Lost atoms: original 10 current 9");
   EXPECT_THROW(read_thermo_log(dir_ / "none.txt"), std::runtime_error);
+}
+
+TEST_F(ScreenFolder, NeighboursOfTheLastRun)
+{
+  const auto path = screen("n", 0, 25, {"1e-9"},
+                           "Loop time of 1.5 on 2 procs\nTotal # of neighbors = 1234\n"
+                           "Ave neighs/atom = 5.5\nLoop time of 1.5 on 2 procs\n"
+                           "Total # of neighbors = 98765\n");
+  EXPECT_DOUBLE_EQ(*read_thermo_log(path).neighbors, 98765.0);
 }
 
 TEST_F(ScreenFolder, StabilityMapJudgesEachRunAgainstTheFirstOfItsKc)

@@ -21,11 +21,14 @@ struct ThermoLog {
   bool completed = false;            // "Loop time" after the last header
   std::optional<std::string> error;  // the first ERROR line, without its "(src/...)" tail
   std::vector<std::string> warnings; // every WARNING line, in order
+  std::optional<double> neighbors;   // "Total # of neighbors = N" of the last run that printed it
 
   std::optional<std::size_t> column(std::string_view name) const;
   // The largest value of a column: NaN when one of its values is not finite; empty when the
   // column is missing or there are no rows.
   std::optional<double> max_of(std::string_view name) const;
+  // The value of a column in the last row; empty when the column is missing or there are no rows.
+  std::optional<double> last_of(std::string_view name) const;
 };
 
 // Throws std::runtime_error naming the file when it cannot be read.
