@@ -97,7 +97,8 @@ folders=()
 for kc in $kcs; do [[ -f $results/kc$kc/fit.json ]] && folders+=("$results/kc$kc"); done
 [[ ${#folders[@]} -gt 0 ]] || { echo "campaign: no run was analysed" >&2; exit 1; }
 (cd "$results" && "$sbtool" table --in "${folders[@]#"$results/"}" --markdown table.md \
-  --csv table.csv --plot sweep.png --force-plot forces.png) || failed+=("table: a fit or a Bond number failed")
+  --csv table.csv --plot sweep.png --force-plot forces.png --paper "$root/bench/paper/table1.csv" \
+  --side-by-side side-by-side.md) || failed+=("table: a fit or a Bond number failed")
 # quoted, so that it runs again as written (--kc "0 200"); notes on how the runs were made belong
 # in RESULTS/notes.txt, which this leaves alone
 {

@@ -191,6 +191,7 @@ int run_stress(const StressArgs &args);
 struct TableArgs {
   std::vector<std::string> folders;
   std::string markdown_out, csv_out, plot_out, force_plot_out;
+  std::string paper_csv, side_by_side_out; // the paper's Table I, and ours next to it
   std::string gnuplot = "gnuplot";
 };
 CLI::App *add_table_command(CLI::App &app, TableArgs &args);

@@ -1,6 +1,7 @@
 #include "commands.hpp"
 #include "gnuplot.hpp"
 
+#include "splitbottom/paper_table.hpp"
 #include "splitbottom/profile_io.hpp"
 #include "splitbottom/sweep_table.hpp"
 
@@ -294,6 +295,12 @@ CLI::App *add_table_command(CLI::App &app, TableArgs &args)
                   "Shaebani's prediction, <f_pos>, <f_neg>, the attractive fraction and "
                   "<delta>/delta^p_max against p, force PDFs, <f_dir> - <f> per eigen-direction "
                   "against p, alpha and f0 against Bo, direction PDFs (.png or .svg)");
+  auto *paper = cmd->add_option("--paper", args.paper_csv,
+                                "The paper's Table I as CSV (bench/paper/table1.csv): with "
+                                "--side-by-side, its rows next to ours and its claims judged");
+  cmd->add_option("--side-by-side", args.side_by_side_out,
+                  "Write Table I side by side and the verdict on each claim (markdown)")
+      ->needs(paper);
   cmd->add_option("--gnuplot", args.gnuplot, "gnuplot executable")->capture_default_str();
   return cmd;
 }
@@ -305,6 +312,10 @@ int run_table(const TableArgs &args)
   const auto force_job =
       checked_job(args.gnuplot, args.force_plot_out, 1500, 1300, "sbtool table --force-plot");
 
+  if (!args.paper_csv.empty() && args.side_by_side_out.empty())
+    throw std::invalid_argument("--paper is read for --side-by-side FILE");
+  const auto paper = args.paper_csv.empty() ? std::vector<splitbottom::PaperRow>{}
+                                            : splitbottom::read_paper_table_csv(args.paper_csv);
   std::vector<splitbottom::SweepRow> rows;
   for (const auto &f : args.folders) rows.push_back(splitbottom::read_sweep_row(f));
   std::stable_sort(rows.begin(), rows.end(),
@@ -317,6 +328,12 @@ int run_table(const TableArgs &args)
   fmt::print("{}", markdown);
   if (!args.markdown_out.empty()) open_file(args.markdown_out) << markdown;
   if (!args.csv_out.empty()) open_file(args.csv_out) << splitbottom::sweep_table_csv(rows);
+  if (!args.side_by_side_out.empty())
+    open_file(args.side_by_side_out)
+        << "Table I, ours and the paper's (Wtop: Ries' law below Bo = 1, W at z/H = 0.6 above, "
+           "as the paper takes it):\n\n"
+        << splitbottom::side_by_side_markdown(rows, paper) << "\nThe paper's claims:\n\n"
+        << splitbottom::claims_markdown(splitbottom::judge_claims(rows, paper));
   for (const auto *job : {&force_job, &sweep_job}) {
     if (job->out.empty()) continue;
     WorkDir dir("");

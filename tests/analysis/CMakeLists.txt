@@ -17,6 +17,7 @@ add_executable(splitbottom_analysis_tests
   plane_balance_test.cpp
   profile_io_test.cpp
   ries_fit_test.cpp
+  paper_table_test.cpp
   run_info_test.cpp
   snapshot_h5_test.cpp
   speed_accuracy_test.cpp
@@ -27,7 +28,8 @@ add_executable(splitbottom_analysis_tests
 )
 target_link_libraries(splitbottom_analysis_tests
   PRIVATE splitbottom_analysis GTest::gtest_main nlohmann_json::nlohmann_json)
-# run_info_test checks the cell constants against the deck's parameters.lmp
+# run_info_test checks the cell constants against the deck's parameters.lmp, paper_table_test
+# reads bench/paper/table1.csv
 target_compile_definitions(splitbottom_analysis_tests PRIVATE
   SPLITBOTTOM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(splitbottom_analysis_tests)
@@ -39,6 +41,7 @@ target_link_libraries(sbtool_cli_tests
   PRIVATE splitbottom_analysis GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(sbtool_cli_tests PRIVATE
   SBTOOL_PATH="$<TARGET_FILE:sbtool>"
+  SPLITBOTTOM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SBTOOL_TEST_WORKDIR="${CMAKE_CURRENT_BINARY_DIR}/sbtool_cli_work")
 add_dependencies(sbtool_cli_tests sbtool)
 gtest_discover_tests(sbtool_cli_tests)

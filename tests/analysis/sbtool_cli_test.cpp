@@ -192,6 +192,18 @@ TEST_F(SbtoolCli, TableCollectsFittedRuns)
   ASSERT_EQ(betas.size(), 2u);
   EXPECT_NEAR(betas[0], 2.5, 0.05);
   EXPECT_NEAR(betas[1], 2.2, 0.05);
+  // next to the paper's Table I: its kc = 0 and 100 rows, and a verdict per claim
+  const std::string paper = SPLITBOTTOM_SOURCE_DIR "/bench/paper/table1.csv";
+  r = run("table --in '" + path("kc100") + "' --in '" + path("kc0") + "' --paper '" + paper +
+          "' --side-by-side '" + path("side.md") + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::ifstream side_in(path("side.md"));
+  const std::string side((std::istreambuf_iterator<char>(side_in)),
+                         std::istreambuf_iterator<char>());
+  EXPECT_CONTAINS(side, "| | paper | 2.85 | 0.49 ± 0.005 |");
+  EXPECT_CONTAINS(side, "| A1 = A2 = 0.5 at every Bo |");
+  EXPECT_EQ(run("table --in '" + path("kc0") + "' --side-by-side x.md").exit_code, 2);
+  EXPECT_EQ(run("table --in '" + path("kc0") + "' --paper '" + paper + "'").exit_code, 2);
 
   // a failed Unger fit: the table is written, the exit code says so
   std::ofstream(dir_ / "kc100" / "fit.json")

@@ -1,0 +1,59 @@
+#pragma once
+
+// The paper's Table I next to a sweep's, row by row, and its claims about cohesion judged on the
+// sweep: each with the numbers it rests on.
+
+#include "splitbottom/sweep_table.hpp"
+
+#include <filesystem>
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+namespace splitbottom {
+
+// One row of the paper's Table I (bench/paper/table1.csv), with the kc it belongs to.
+struct PaperRow {
+  double kc_N_per_m = 0.0;
+  double Bo = 0.0;
+  Measured A1, A2;
+  double H_m = 0.0, beta = 0.0;
+  double zmin_over_H = 0.0, zmax_over_H = 0.0;
+  double Wtop_m = 0.0; // Ries' law below Bo = 1, the width at z/H = 0.6 above
+  double gamma = 0.0;
+};
+
+// CSV with the header kc_N_per_m,Bo,A1,A1_err,A2,A2_err,H_m,beta,zmin_over_H,zmax_over_H,
+// Wtop_m,gamma (lines starting with # are comments). Throws std::runtime_error naming the source
+// and line for a missing column or a value that is not a number.
+std::vector<PaperRow> parse_paper_table_csv(std::istream &in, const std::string &source_name);
+std::vector<PaperRow> read_paper_table_csv(const std::filesystem::path &path);
+
+// Ours and the paper's, per kc of the sweep (the paper's row of the same kc, "—" without one):
+// Bo, A1, A2, beta, the z/H range, Wtop in the paper's convention (Ries below Bo = 1, W at
+// z/H = 0.6 above) and gamma.
+std::string side_by_side_markdown(const std::vector<SweepRow> &ours,
+                                  const std::vector<PaperRow> &paper);
+
+struct ClaimVerdict {
+  std::string claim;
+  enum class Verdict { holds, fails, not_tested } verdict = Verdict::not_tested;
+  std::string evidence; // the numbers, or why it could not be tested
+};
+const char *to_string(ClaimVerdict::Verdict v);
+
+// The paper's claims on the sweep's rows (at least the Bo = 0 row and one above Bo = 1 for the
+// cohesion claims), each at two combined standard errors:
+//   A1 = A2 = 0.5 within 0.02 on every row;
+//   below Bo = 1 the band does not depend on cohesion (beta, Wtop and W at the top within two
+//   combined errors of the Bo = 0 row);
+//   above Bo = 1 the band is wider (W at z/H = 0.6 of the highest Bo over Ries' Wtop at Bo = 0
+//   above 1) and further inward (Rc at the top smaller);
+//   beta falls and gamma rises with Bo above Bo = 1 (between Bo = 0 and the highest Bo);
+//   <f> does not depend on kc (<f>/<f>_Shaebani within 5 % of its mean on every row with forces).
+// With the paper's rows, the evidence quotes its own values between its Bo = 0 and highest row.
+std::vector<ClaimVerdict> judge_claims(const std::vector<SweepRow> &ours,
+                                       const std::vector<PaperRow> &paper = {});
+std::string claims_markdown(const std::vector<ClaimVerdict> &claims);
+
+} // namespace splitbottom

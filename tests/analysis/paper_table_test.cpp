@@ -1,0 +1,118 @@
+// The paper's Table I read back, set next to a sweep, and its claims judged on made-up sweeps
+// whose answers are known.
+
+#include "splitbottom/paper_table.hpp"
+
+#include "test_expectations.hpp"
+
+#include <gtest/gtest.h>
+
+#include <sstream>
+#include <stdexcept>
+
+namespace {
+
+using namespace splitbottom;
+
+// A row at Bo with beta, gamma, the top width and centre, W at z/H = 0.6 and Ries' Wtop.
+SweepRow row(double kc, double bo, double beta, double gamma, double W_top, double Rc_top,
+             double W_mid, double Wtop, double force_ratio = 0.97)
+{
+  SweepRow r;
+  r.kc_N_per_m = kc;
+  r.bond_number = Measured{bo, 0.01};
+  r.A1 = Measured{0.5, 0.002};
+  r.A2 = Measured{0.5, 0.002};
+  r.beta = Measured{beta, 0.05};
+  r.gamma = Measured{gamma, 0.02};
+  r.W_top_m = Measured{W_top, 1e-4};
+  r.Rc_top_m = Measured{Rc_top, 1e-4};
+  r.W_mid_m = Measured{W_mid, 1e-4};
+  r.Wtop_m = Measured{Wtop, 1e-4};
+  r.force_layers = 4;
+  r.force_ratio_to_shaebani = force_ratio;
+  return r;
+}
+
+ClaimVerdict::Verdict verdict(const std::vector<ClaimVerdict> &claims, const std::string &start)
+{
+  for (const auto &c : claims)
+    if (c.claim.rfind(start, 0) == 0) return c.verdict;
+  ADD_FAILURE() << "no claim '" << start << "'";
+  return ClaimVerdict::Verdict::not_tested;
+}
+
+TEST(PaperTable, ReadsTheCommittedTable)
+{
+  const auto rows = read_paper_table_csv(SPLITBOTTOM_SOURCE_DIR "/bench/paper/table1.csv");
+  ASSERT_EQ(rows.size(), 8u);
+  EXPECT_EQ(rows.front().kc_N_per_m, 0.0);
+  EXPECT_DOUBLE_EQ(rows.front().beta, 2.52);
+  EXPECT_DOUBLE_EQ(rows.back().Bo, 2.85);
+  EXPECT_DOUBLE_EQ(rows.back().Wtop_m, 0.0160);
+  EXPECT_DOUBLE_EQ(rows.back().zmax_over_H, 0.6);
+}
+
+TEST(PaperTable, BadTablesAreNamed)
+{
+  auto message = [](const std::string &text) {
+    std::istringstream in(text);
+    try {
+      parse_paper_table_csv(in, "t.csv");
+    } catch (const std::runtime_error &e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_CONTAINS(message("kc_N_per_m,Bo\n0,0\n"), "t.csv: no column 'A1'");
+  EXPECT_CONTAINS(message("# only a comment\n"), "t.csv: no header");
+  EXPECT_CONTAINS(message("kc_N_per_m,Bo,A1,A1_err,A2,A2_err,H_m,beta,zmin_over_H,zmax_over_H,"
+                          "Wtop_m,gamma\n0,0,0.5,0,0.5,0,0.0365,2.5x,0.1,1,0.0117,0.5\n"),
+                  "t.csv:2: beta = '2.5x' is not a number");
+}
+
+TEST(PaperTable, ThePapersSweepPassesItsOwnClaims)
+{
+  // Bo 0 and 0.3 alike; Bo 2.85 wider (16.0 over 11.7 mm), further in, lower beta, higher gamma
+  const std::vector<SweepRow> sweep = {row(0, 0.0, 2.52, 0.507, 0.0117, 0.0800, 0.0100, 0.0117),
+                                       row(10, 0.33, 2.51, 0.51, 0.0118, 0.0801, 0.0101, 0.0118),
+                                       row(100, 2.85, 2.26, 0.713, 0.0170, 0.0750, 0.0160, 0.0165)};
+  const auto paper = read_paper_table_csv(SPLITBOTTOM_SOURCE_DIR "/bench/paper/table1.csv");
+  const auto claims = judge_claims(sweep, paper);
+  for (const auto &c : claims)
+    EXPECT_EQ(c.verdict, ClaimVerdict::Verdict::holds) << c.claim << ": " << c.evidence;
+  const auto md = claims_markdown(claims);
+  EXPECT_CONTAINS(md, "| above Bo = 1 the band is wider | holds | W at z/H = 0.6 at Bo = 2.85 "
+                      "over Wtop at Bo = 0: 1.368 ± ");
+  EXPECT_CONTAINS(md, "(paper 1.368 at Bo = 2.85)");
+  EXPECT_CONTAINS(md, "(paper -0.261, +0.206 at Bo = 2.85)");
+  const auto side = side_by_side_markdown(sweep, paper);
+  // above Bo = 1 ours is W at z/H = 0.6 (16.0 mm), not Ries' Wtop (16.5 mm)
+  EXPECT_CONTAINS(side, "| 100 | ours | 2.85 ± 0.01 |");
+  EXPECT_CONTAINS(side, "| 16 ± 0.1 | 0.713 ± 0.02 |");
+  EXPECT_CONTAINS(side, "| | paper | 2.85 | 0.49 ± 0.005 | 0.502 ± 0.005 | 2.259 | 0.1-0.6 | 16 | "
+                        "0.713 |");
+}
+
+TEST(PaperTable, ANarrowerOutwardBandFailsThem)
+{
+  // our half-scale reference set, roughly: cohesion narrows the band and moves it outward
+  std::vector<SweepRow> sweep = {row(0, 0.0, 2.58, 0.57, 0.00745, 0.03877, 0.00674, 0.00749),
+                                 row(10, 0.5, 2.9, 0.57, 0.0080, 0.03877, 0.00674, 0.0083),
+                                 row(50, 2.9, 2.71, 0.52, 0.00707, 0.03922, 0.00648, 0.00717, 1.2)};
+  const auto claims = judge_claims(sweep);
+  using V = ClaimVerdict::Verdict;
+  EXPECT_EQ(verdict(claims, "A1 = A2"), V::holds);
+  EXPECT_EQ(verdict(claims, "below Bo = 1"), V::fails); // beta 2.9 against 2.58 at Bo = 0.5
+  EXPECT_EQ(verdict(claims, "above Bo = 1 the band is wider"), V::fails);
+  EXPECT_EQ(verdict(claims, "above Bo = 1 the band lies"), V::fails);
+  EXPECT_EQ(verdict(claims, "above Bo = 1 beta"), V::fails);
+  EXPECT_EQ(verdict(claims, "<f>"), V::fails); // 0.97 against 1.2
+  // without a row above Bo = 1 the cohesion claims are not tested, and say why
+  sweep.pop_back();
+  const auto weak = judge_claims(sweep);
+  EXPECT_EQ(verdict(weak, "above Bo = 1 the band is wider"), V::not_tested);
+  EXPECT_CONTAINS(claims_markdown(weak), "needs the Bo = 0 row and one above Bo = 1");
+}
+
+} // namespace
