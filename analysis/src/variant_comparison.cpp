@@ -89,6 +89,18 @@ VariantMeasures read_variant(const fs::path &folder)
 
 namespace {
 
+// A markdown header: two label columns, then one per measure.
+std::string table_header(const std::string &first, const std::string &second,
+                         const std::vector<std::string> &measures)
+{
+  std::string s = "| " + first + " | " + second + " |", rule = "|---|---|";
+  for (const auto &m : measures) {
+    s += " " + m + " |";
+    rule += "---|";
+  }
+  return s + "\n" + rule + "\n";
+}
+
 Scatter scatter_of(const std::vector<double> &xs)
 {
   Scatter s;
@@ -156,13 +168,7 @@ paired_differences(const Comparison &c,
 
 std::string paired_markdown(const Comparison &c, const std::vector<PairedGroup> &groups)
 {
-  std::string s = "| paired: variant - its reference run | pairs |";
-  std::string rule = "|---|---|";
-  for (const auto &m : c.measure_names) {
-    s += " " + m + " |";
-    rule += "---|";
-  }
-  s += "\n" + rule + "\n";
+  std::string s = table_header("paired: variant - its reference run", "pairs", c.measure_names);
   for (const auto &g : groups) {
     std::string names;
     for (const auto &[variant, reference] : g.pairs)
@@ -238,13 +244,7 @@ Comparison compare_variants(const std::vector<VariantMeasures> &references,
 
 std::string comparison_markdown(const Comparison &c)
 {
-  std::string s = "| variant | set |";
-  std::string rule = "|---|---|";
-  for (const auto &m : c.measure_names) {
-    s += " " + m + " |";
-    rule += "---|";
-  }
-  s += "\n" + rule + "\n";
+  std::string s = table_header("variant", "set", c.measure_names);
   s += "| reference (mean ± sd, n) | |";
   for (std::size_t m = 0; m < c.measure_names.size(); ++m) {
     const auto &r = c.reference[m];

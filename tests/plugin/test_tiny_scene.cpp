@@ -56,6 +56,24 @@ class TinyScene : public ::testing::Test {
   }
 };
 
+// A short cohesive shear (kc = 20 N/m) of the fixture's packing with run-scene: the run folder.
+fs::path shear_tiny_packing(const fs::path &out, int np, double angle, const std::string &knobs)
+{
+  fs::path packing;
+  for (const auto &e : fs::directory_iterator(fs::path(SPLITBOTTOM_TINY_SCENE_DIR) / "packings"))
+    if (e.path().extension() == ".restart") packing = e.path();
+  EXPECT_FALSE(packing.empty()) << "no packing of the fixture";
+  const std::string a = std::to_string(angle);
+  const std::string cmd = "env LMP=" SPLITBOTTOM_LMP " LAMMPS_PLUGIN_PATH=" SPLITBOTTOM_PLUGIN_DIR
+                          " MPIEXEC=" SPLITBOTTOM_MPIEXEC " " SPLITBOTTOM_SOURCE_DIR
+                          "/inputs/run-scene --scene tiny --kc 20 --np " +
+                          std::to_string(np) + " --var angle=" + a + " --var snapshot_every=" + a +
+                          " --var restart_every=0 " + knobs + " --packing '" + packing.string() +
+                          "' --out '" + out.string() + "' > '" + out.string() + ".txt' 2>&1";
+  EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  return out / "tiny" / "kc20";
+}
+
 } // namespace
 
 TEST_F(TinyScene, RunsToTheEndWithoutLosingGrains)
@@ -222,23 +240,12 @@ TEST_F(TinyScene, StressFieldCarriesTheWeight)
 // sub-domains) on 2, 4 and 8 ranks ends where the serial run ends.
 TEST_F(TinyScene, TwoFourAndEightRanksShearLikeOne)
 {
-  fs::path packing;
-  for (const auto &e : fs::directory_iterator(fs::path(SPLITBOTTOM_TINY_SCENE_DIR) / "packings"))
-    if (e.path().extension() == ".restart") packing = e.path();
-  ASSERT_FALSE(packing.empty());
   const fs::path work = scratch_dir("ranks");
   auto shear = [&](int np, const std::string &knobs = "") {
     const fs::path out = work / ("np" + std::to_string(np) + "-" + std::to_string(knobs.size()));
-    const std::string cmd = "env LMP=" SPLITBOTTOM_LMP " LAMMPS_PLUGIN_PATH=" SPLITBOTTOM_PLUGIN_DIR
-                            " MPIEXEC=" SPLITBOTTOM_MPIEXEC " " SPLITBOTTOM_SOURCE_DIR
-                            "/inputs/run-scene --scene tiny --kc 20 --np " +
-                            std::to_string(np) +
-                            " --var angle=0.004 --var snapshot_every=0.004 --var restart_every=0 " +
-                            knobs + " --packing '" + packing.string() + "' --out '" + out.string() +
-                            "' > '" + out.string() + ".txt' 2>&1";
-    EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
+    const fs::path run = shear_tiny_packing(out, np, 0.004, knobs);
     std::vector<fs::path> dumps;
-    for (const auto &e : fs::directory_iterator(out / "tiny" / "kc20"))
+    for (const auto &e : fs::directory_iterator(run))
       if (e.path().filename().string().rfind("particles.", 0) == 0) dumps.push_back(e.path());
     std::sort(dumps.begin(), dumps.end());
     EXPECT_FALSE(dumps.empty()) << "no snapshot in " << out;
@@ -275,22 +282,10 @@ TEST_F(TinyScene, TwoFourAndEightRanksShearLikeOne)
 // mobile grain moves exactly as without them, and the contact dump no longer holds glued pairs.
 TEST_F(TinyScene, ShortcutsMoveNoGrain)
 {
-  fs::path packing;
-  for (const auto &e : fs::directory_iterator(fs::path(SPLITBOTTOM_TINY_SCENE_DIR) / "packings"))
-    if (e.path().extension() == ".restart") packing = e.path();
-  ASSERT_FALSE(packing.empty());
   const fs::path work = scratch_dir("shortcuts");
   auto shear = [&](int shortcuts) {
-    const fs::path out = work / ("shortcuts" + std::to_string(shortcuts));
-    const std::string cmd =
-        "env LMP=" SPLITBOTTOM_LMP " LAMMPS_PLUGIN_PATH=" SPLITBOTTOM_PLUGIN_DIR
-        " MPIEXEC=" SPLITBOTTOM_MPIEXEC " " SPLITBOTTOM_SOURCE_DIR
-        "/inputs/run-scene --scene tiny --kc 20 --np 2 --var angle=0.02 "
-        "--var snapshot_every=0.02 --var restart_every=0 " +
-        std::string(shortcuts ? "" : "--var exclude_glued=0 --var wall_every=0 ") + "--packing '" +
-        packing.string() + "' --out '" + out.string() + "' > '" + out.string() + ".txt' 2>&1";
-    EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
-    return out / "tiny" / "kc20";
+    return shear_tiny_packing(work / ("shortcuts" + std::to_string(shortcuts)), 2, 0.02,
+                              shortcuts ? "" : "--var exclude_glued=0 --var wall_every=0");
   };
   const fs::path kept = shear(0), left_out = shear(1);
   {
