@@ -18,7 +18,8 @@
 #   stiff-floor               a floor of 5000 N/m under the mobile grains (the reference packing):
 #                             holds the grains wedged into the glued bottom's gaps at the split
 #   count                     the paper's mobile grain count, 4 x 34518 scaled by the cell's volume
-#                             (n_mobile = 17259 at scale 1/2; a new fill)
+#                             (n_mobile = 17259 at scale 1/2; a new fill, from a lattice of 1.6
+#                             times the grains of a packing of height H)
 #   base-floor-s4711 base-floor-s1 base-floor-s2
 #                             the reference runs analysed with z and H from the floor
 #                             instead of the top of the glued bottom layer (no new run)
@@ -68,7 +69,7 @@ knobs() {
     rate1) echo "--packing $(ref_packing) --var speedup=1" ;;
     rate0.16) echo "--packing $(ref_packing) --var speedup=0.159154943091895" ;;
     long) echo "--packing $(ref_packing) --var angle=1.5" ;;
-    count) echo "--var seed=4711 --var n_mobile=17259" ;;
+    count) echo "--var seed=4711 --var n_mobile=17259 --var fill_excess=1.6" ;; # 1.25 makes 17189
     stiff-floor) echo "--packing $(ref_packing) --var floor_k=5000" ;;
     base-floor-s*) echo "--var seed=${1#base-floor-s}" ;; # the ref-s* run itself, analysed differently
     range-s*) echo "--var seed=${1#range-s}" ;;
