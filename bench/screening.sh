@@ -31,7 +31,8 @@
 # bench/analyse-run.sh, into RESULTS/<variant>/kc<kc>/) when its analysis is missing or older.
 # Then RESULTS/compare.md and compare.csv (sbtool compare: every variant against the mean and
 # standard deviation of the ref-s* packings, and the variants on a reference packing as paired
-# differences from that run) and per run windows.txt/csv (sbtool windows: the
+# differences from that run, also against the rms of those of dt25 and long, which should change
+# nothing: the scatter between realizations of one packing) and per run windows.txt/csv (sbtool windows: the
 # approach to the steady state per 0.1 rad), and RESULTS/command.txt.
 # Defaults: --runs out/screening, --results bench/results/screening. Exit 1 if a run failed.
 set -euo pipefail
@@ -121,7 +122,11 @@ for d in "$results"/*/; do
   esac
 done
 if [[ ${#refs[@]} -ge 4 ]]; then
+  # the variants that should change nothing give the scatter between realizations of a packing
+  nulls=()
+  for v in dt25 long; do [[ -d $results/$v/kc0 ]] && nulls+=(--null "$v"); done
   "$sbtool" compare "${refs[@]}" ${others[@]+"${others[@]}"} ${paired[@]+"${paired[@]}"} \
+    ${nulls[@]+"${nulls[@]}"} \
     --markdown "$results/compare.md" \
     --csv "$results/compare.csv" >/dev/null
   for d in "$results"/*/kc*/; do

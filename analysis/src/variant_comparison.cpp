@@ -166,9 +166,44 @@ paired_differences(const Comparison &c,
   return groups;
 }
 
-std::string paired_markdown(const Comparison &c, const std::vector<PairedGroup> &groups)
+std::vector<Scatter> null_scatter(const std::vector<PairedGroup> &groups,
+                                  const std::vector<std::string> &null_stems)
+{
+  std::vector<Scatter> out;
+
+  for (const auto &stem : null_stems) {
+    const auto g = std::find_if(groups.begin(), groups.end(),
+                                [&](const PairedGroup &x) { return x.stem == stem; });
+    if (g == groups.end())
+      throw std::invalid_argument(fmt::format("null variant '{}': no paired group", stem));
+    if (out.empty()) out.resize(g->difference.size());
+    for (std::size_t m = 0; m < g->difference.size(); ++m) {
+      const auto &d = g->difference[m];
+      if (d.n == 0) continue;
+      // the group's differences from its mean and sd: sum of squares = n mean^2 + (n-1) sd^2
+      const double n = static_cast<double>(d.n);
+      const double previous = out[m].sd * out[m].sd * static_cast<double>(out[m].n);
+      out[m].n += d.n;
+      out[m].sd = std::sqrt((previous + n * d.mean * d.mean + (n - 1.0) * d.sd * d.sd) /
+                            static_cast<double>(out[m].n));
+    }
+  }
+
+  return out;
+}
+
+std::string paired_markdown(const Comparison &c, const std::vector<PairedGroup> &groups,
+                            const std::vector<Scatter> &nulls)
 {
   std::string s = table_header("paired: variant - its reference run", "pairs", c.measure_names);
+  if (!nulls.empty()) {
+    s += "| realization scatter | rms of the null variants' differences (n) |";
+    for (std::size_t m = 0; m < c.measure_names.size(); ++m)
+      s += m < nulls.size() && nulls[m].n > 0
+               ? fmt::format(" {} ({}) |", number(nulls[m].sd, c.measure_names[m]), nulls[m].n)
+               : std::string(" — |");
+    s += "\n";
+  }
   for (const auto &g : groups) {
     std::string names;
     for (const auto &[variant, reference] : g.pairs)
@@ -186,7 +221,13 @@ std::string paired_markdown(const Comparison &c, const std::vector<PairedGroup> 
       if (d.n > 1) cell += fmt::format(" ± {} ({})", number(d.sd, name), d.n);
       // against the packing-to-packing scatter of the references
       const auto &r = c.reference[m];
-      if (r.n >= 2 && r.sd > 0.0) cell += fmt::format(" [{:+.1f} sd]", d.mean / r.sd);
+      std::string against;
+      if (r.n >= 2 && r.sd > 0.0) against = fmt::format("{:+.1f} sd", d.mean / r.sd);
+      // and against the scatter between realizations of one packing
+      if (m < nulls.size() && nulls[m].n > 0 && nulls[m].sd > 0.0)
+        against +=
+            (against.empty() ? "" : ", ") + fmt::format("{:+.1f} null", d.mean / nulls[m].sd);
+      if (!against.empty()) cell += " [" + against + "]";
       s += " " + cell + " |";
     }
     s += "\n";

@@ -210,6 +210,7 @@ int run_windows(const WindowsArgs &args);
 struct CompareArgs {
   std::vector<std::string> references, variants;
   std::vector<std::string> paired; // VARIANT=REFERENCE, folder names
+  std::vector<std::string> nulls;  // paired stems that should change nothing
   std::string markdown_out, csv_out;
 };
 CLI::App *add_compare_command(CLI::App &app, CompareArgs &args);

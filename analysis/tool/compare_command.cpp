@@ -24,6 +24,10 @@ CLI::App *add_compare_command(CLI::App &app, CompareArgs &args)
                   "VARIANT=REFERENCE (folder names): a variant on its reference run's packing; "
                   "adds the differences, pooled over pairs whose variants differ only in a "
                   "trailing -s<seed>");
+  cmd->add_option("--null", args.nulls,
+                  "A paired variant (its stem) that should change nothing, e.g. a converged time "
+                  "step: the rms of such differences is the scatter between realizations of one "
+                  "packing, and every paired difference is also given in its units");
   cmd->add_option("--markdown", args.markdown_out, "Write the table as markdown");
   cmd->add_option("--csv", args.csv_out, "Write the table as CSV");
   return cmd;
@@ -43,8 +47,12 @@ int run_compare(const CompareArgs &args)
     pairs.emplace_back(p.substr(0, eq), p.substr(eq + 1));
   }
   std::string md = splitbottom::comparison_markdown(c);
-  if (!pairs.empty())
-    md += "\n" + splitbottom::paired_markdown(c, splitbottom::paired_differences(c, pairs));
+  if (!args.nulls.empty() && pairs.empty()) throw std::invalid_argument("--null needs --paired");
+  if (!pairs.empty()) {
+    const auto groups = splitbottom::paired_differences(c, pairs);
+    md += "\n" +
+          splitbottom::paired_markdown(c, groups, splitbottom::null_scatter(groups, args.nulls));
+  }
   fmt::print("{}", md);
   if (!args.markdown_out.empty()) open_output_file(args.markdown_out) << md;
   if (!args.csv_out.empty()) open_output_file(args.csv_out) << splitbottom::comparison_csv(c);

@@ -313,6 +313,15 @@ TEST(VariantComparison, PairedDifferencesPoolBySeedStem)
   EXPECT_CONTAINS(
       md, "| floor | floor-s1 - ref-s1, floor-s2 - ref-s2 | +0.600 ± 0.141 (2) [+4.2 sd] |");
   EXPECT_CONTAINS(md, "| rate1 | rate1 - ref-s2 | +0.200 [+1.4 sd] |");
+  // the realization scatter from both groups as nulls: rms of 0.5, 0.7 and 0.2 = sqrt(0.26)
+  const auto nulls = splitbottom::null_scatter(groups, {"floor", "rate1"});
+  ASSERT_EQ(nulls[0].n, 3u);
+  EXPECT_NEAR(nulls[0].sd, std::sqrt(0.26), 1e-12);
+  const auto with_nulls = splitbottom::paired_markdown(c, groups, nulls);
+  EXPECT_CONTAINS(with_nulls, "| realization scatter | rms of the null variants' differences (n) | "
+                              "0.510 (3) |");
+  EXPECT_CONTAINS(with_nulls, "+0.600 ± 0.141 (2) [+4.2 sd, +1.2 null] |");
+  EXPECT_THROW(splitbottom::null_scatter(groups, {"dt25"}), std::invalid_argument);
   EXPECT_THROW(splitbottom::paired_differences(c, {{"floor-s3", "ref-s1"}}), std::invalid_argument);
   EXPECT_THROW(splitbottom::paired_differences(c, {{"floor-s1", "ref-s9"}}), std::invalid_argument);
 }

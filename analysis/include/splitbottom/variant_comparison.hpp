@@ -70,7 +70,16 @@ struct PairedGroup {
 std::vector<PairedGroup>
 paired_differences(const Comparison &c,
                    const std::vector<std::pair<std::string, std::string>> &pairs);
-std::string paired_markdown(const Comparison &c, const std::vector<PairedGroup> &groups);
+// The scatter between realizations of one packing, from the groups named in `null_stems`
+// (variants that should change nothing: a converged time step, a longer average): per measure
+// the root mean square of their pairs' differences (Scatter::sd; mean 0, n the differences).
+// std::invalid_argument names a stem without a group.
+std::vector<Scatter> null_scatter(const std::vector<PairedGroup> &groups,
+                                  const std::vector<std::string> &null_stems);
+// With `nulls` (from null_scatter, may be empty), a row for them and each difference also in
+// units of their rms, "[+a sd, +b null]".
+std::string paired_markdown(const Comparison &c, const std::vector<PairedGroup> &groups,
+                            const std::vector<Scatter> &nulls = {});
 std::string variant_stem(const std::string &name); // "floor-s4711" -> "floor"
 
 // Markdown: one row per variant, its set as "<parameters>, z0 <floor | z0 in mm>", each measure as
