@@ -32,8 +32,8 @@
 # Then RESULTS/compare.md and compare.csv (sbtool compare: every variant against the mean and
 # standard deviation of the ref-s* packings, and the variants on a reference packing as paired
 # differences from that run, also against the rms of those of dt25 and long, which should change
-# nothing: the scatter between realizations of one packing) and per run windows.txt/csv (sbtool windows: the
-# approach to the steady state per 0.1 rad), and RESULTS/command.txt.
+# nothing: the scatter between realizations of one packing) and per run windows.txt/csv (sbtool
+# windows: the approach to the steady state per 0.1 rad), and RESULTS/command.txt.
 # Defaults: --runs out/screening, --results bench/results/screening. Exit 1 if a run failed.
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
@@ -78,18 +78,22 @@ knobs() {
   esac
 }
 
+# the analysis-only variants re-analyse a reference run: its variant's name (nothing for the others)
+reanalysed() {
+  case $1 in
+    base-floor-s*) echo "ref-s${1#base-floor-s}" ;;
+    range-s*) echo "ref-s${1#range-s}" ;;
+  esac
+}
+
 source "$root/tools/toolchain.sh"
 need_sbtool
 sbtool=$SBTOOL
 failed=0
 for v in $variants; do
   k=$(knobs "$v") || exit 2
-  # the analysis-only variants read the runs of the variant they re-analyse
-  case $v in
-    base-floor-s*) runv=ref-s${v#base-floor-s} ;;
-    range-s*) runv=ref-s${v#range-s} ;;
-    *) runv=$v ;;
-  esac
+  runv=$(reanalysed "$v")
+  runv=${runv:-$v}
   for kc in 0 50; do
     case $v in
       base-floor-s*) analysis=(--base floor) ;;
@@ -115,11 +119,11 @@ for d in "$results"/*/; do
   v=$(basename "$d")
   case $v in ref-s*) refs+=(--reference "$d") ;; *) others+=(--in "$d") ;; esac
   # the variants on a reference run's packing, paired with that run (packing scatter drops out)
+  r=$(reanalysed "$v")
   case $v in
-    base-floor-s*) paired+=(--paired "$v=ref-s${v#base-floor-s}") ;;
-    range-s*) paired+=(--paired "$v=ref-s${v#range-s}") ;;
-    spring | luding | dt25 | rate1 | rate0.16 | long | stiff-floor) paired+=(--paired "$v=ref-s4711") ;;
+    spring | luding | dt25 | rate1 | rate0.16 | long | stiff-floor) r=ref-s4711 ;;
   esac
+  [[ -z $r ]] || paired+=(--paired "$v=$r")
 done
 if [[ ${#refs[@]} -ge 4 ]]; then
   # the variants that should change nothing give the scatter between realizations of a packing
@@ -131,7 +135,7 @@ if [[ ${#refs[@]} -ge 4 ]]; then
     --csv "$results/compare.csv" >/dev/null
   for d in "$results"/*/kc*/; do
     v=$(basename "$(dirname "$d")")
-    [[ $v != base-floor-s* && $v != range-s* ]] || continue # the same runs as ref-s*
+    [[ -z $(reanalysed "$v") ]] || continue # the same runs as ref-s*
     "$sbtool" windows --run "$runs/$v/half/$(basename "$d")" --csv "$d/windows.csv" >"$d/windows.txt" 2>&1 || true
   done
 fi

@@ -13,10 +13,11 @@
 
 namespace LAMMPS_NS {
 
-// Registered under the built-in names. wall/gran/region also accepts a dynamic group (the grains
-// near the wall) when the group's region contains every point within reach of the wall. The built-in classes build their GranularModel and size their
-// per-atom history in the constructor, from the stock table of sub models, so a plugin model cannot
-// be swapped in afterwards. Without these classes LAMMPS would answer "Illegal model type luding".
+// Registered under the built-in names. The built-in classes build their GranularModel and size
+// their per-atom history in the constructor, from the stock table of sub models, so a plugin model
+// cannot be swapped in afterwards. Without these classes LAMMPS would answer "Illegal model type
+// luding". wall/gran/region also accepts a dynamic group (the grains near the wall) when the
+// group's region contains every point within reach of the wall.
 class FixWallGranPlugin : public FixWallGran {
  public:
   FixWallGranPlugin(class LAMMPS *, int, char **);

@@ -1,5 +1,7 @@
 #include "splitbottom/band_report.hpp"
 
+#include "json_input.hpp"
+
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
@@ -41,12 +43,7 @@ BandAnalysisOptions parse_band_options_json(std::istream &in, const std::string 
   const auto j = nlohmann::json::parse(in, nullptr, false);
   if (j.is_discarded() || !j.is_object())
     throw std::runtime_error(fmt::format("{}: not a JSON object", source_name));
-  auto number = [&](const char *key) {
-    if (!j.contains(key) || !j[key].is_number())
-      throw std::runtime_error(
-          fmt::format("{}: no number '{}' (written by `sbtool fit --json`)", source_name, key));
-    return j[key].get<double>();
-  };
+  auto number = [&](const char *key) { return detail::json_number(j, key, source_name); };
   BandAnalysisOptions o;
   o.H_m = number("H_m");
   o.Rs_m = number("Rs_m");

@@ -24,11 +24,10 @@ std::vector<std::string> split_csv(const std::string &line)
   return out;
 }
 
-std::string pm(const std::optional<Measured> &m, double scale = 1.0, const char *fmt_ = "{:.3g}")
+std::string pm(const std::optional<Measured> &m, double scale = 1.0)
 {
   if (!m) return "—";
-  return fmt::format(fmt::runtime(std::string(fmt_) + " ± " + "{:.2g}"), m->value * scale,
-                     m->error * scale);
+  return fmt::format("{:.3g} ± {:.2g}", m->value * scale, m->error * scale);
 }
 
 // Wtop in the paper's convention: Ries' law below Bo = 1, the width at z/H = 0.6 above.
@@ -36,11 +35,6 @@ std::optional<Measured> paper_wtop(const SweepRow &r)
 {
   const double bo = r.bond_number ? r.bond_number->value : 0.0;
   return bo > 1.0 ? r.W_mid_m : r.Wtop_m;
-}
-
-double combined(double a, double b)
-{
-  return std::sqrt(a * a + b * b);
 }
 
 } // namespace
@@ -179,7 +173,7 @@ std::vector<ClaimVerdict> judge_claims(const std::vector<SweepRow> &ours,
       auto check = [&](const std::optional<Measured> &a, const std::optional<Measured> &b,
                        const char *name, double bo_r) {
         if (!a || !b) return;
-        const double z = std::abs(a->value - b->value) / combined(a->error, b->error);
+        const double z = std::abs(a->value - b->value) / std::hypot(a->error, b->error);
         if (z > worst) {
           worst = z;
           what = fmt::format("{} at Bo = {:.2f}", name, bo_r);
@@ -208,8 +202,8 @@ std::vector<ClaimVerdict> judge_claims(const std::vector<SweepRow> &ours,
     ClaimVerdict c{"above Bo = 1 the band is wider", V::not_tested, ""};
     if (need_ends(c) && top->W_mid_m && zero->Wtop_m) {
       const double ratio = top->W_mid_m->value / zero->Wtop_m->value;
-      const double err = ratio * combined(top->W_mid_m->error / top->W_mid_m->value,
-                                          zero->Wtop_m->error / zero->Wtop_m->value);
+      const double err = ratio * std::hypot(top->W_mid_m->error / top->W_mid_m->value,
+                                            zero->Wtop_m->error / zero->Wtop_m->value);
       c.verdict = ratio - 2.0 * err > 1.0 ? V::holds : V::fails;
       c.evidence = fmt::format(
           "W at z/H = 0.6 at Bo = {:.2f} over Wtop at Bo = 0: {:.3f} ± {:.3f}{}", bo(top), ratio,
@@ -225,7 +219,7 @@ std::vector<ClaimVerdict> judge_claims(const std::vector<SweepRow> &ours,
     ClaimVerdict c{"above Bo = 1 the band lies further inward", V::not_tested, ""};
     if (need_ends(c) && top->Rc_top_m && zero->Rc_top_m) {
       const double shift = top->Rc_top_m->value - zero->Rc_top_m->value;
-      const double err = combined(top->Rc_top_m->error, zero->Rc_top_m->error);
+      const double err = std::hypot(top->Rc_top_m->error, zero->Rc_top_m->error);
       c.verdict = shift + 2.0 * err < 0.0 ? V::holds : V::fails;
       c.evidence = fmt::format("Rc at the top moves by {:+.2f} ± {:.2f} mm from Bo = 0 to {:.2f}",
                                1e3 * shift, 1e3 * err, bo(top));
@@ -236,9 +230,9 @@ std::vector<ClaimVerdict> judge_claims(const std::vector<SweepRow> &ours,
     ClaimVerdict c{"above Bo = 1 beta falls and gamma rises", V::not_tested, ""};
     if (need_ends(c) && top->beta && zero->beta && top->gamma && zero->gamma) {
       const double db = top->beta->value - zero->beta->value;
-      const double eb = combined(top->beta->error, zero->beta->error);
+      const double eb = std::hypot(top->beta->error, zero->beta->error);
       const double dg = top->gamma->value - zero->gamma->value;
-      const double eg = combined(top->gamma->error, zero->gamma->error);
+      const double eg = std::hypot(top->gamma->error, zero->gamma->error);
       c.verdict = db + 2.0 * eb < 0.0 && dg - 2.0 * eg > 0.0 ? V::holds : V::fails;
       c.evidence = fmt::format(
           "from Bo = 0 to {:.2f}: beta {:+.3f} ± {:.3f}, gamma {:+.3f} ± "

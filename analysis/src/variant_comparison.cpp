@@ -266,19 +266,10 @@ Comparison compare_variants(const std::vector<VariantMeasures> &references,
     c.values.push_back(std::move(values));
   }
   for (std::size_t m = 0; m < c.measure_names.size(); ++m) {
-    Scatter s;
-    double sum = 0.0, sum2 = 0.0;
+    std::vector<double> xs;
     for (std::size_t v = 0; v < c.n_reference; ++v)
-      if (const auto x = c.values[v][m]) {
-        sum += *x;
-        sum2 += *x * *x;
-        ++s.n;
-      }
-    if (s.n > 0) s.mean = sum / static_cast<double>(s.n);
-    if (s.n > 1)
-      s.sd = std::sqrt(std::max(0.0, (sum2 - static_cast<double>(s.n) * s.mean * s.mean) /
-                                         static_cast<double>(s.n - 1)));
-    c.reference.push_back(s);
+      if (const auto x = c.values[v][m]) xs.push_back(*x);
+    c.reference.push_back(scatter_of(xs));
   }
   return c;
 }
