@@ -207,7 +207,22 @@ bool PairGranularPlugin::setup_fast_path()
 /* ----------------------------------------------------------------------
    the generic path of PairGranular::compute() with GranularModel::check_contact()
    and calculate_forces() for this one combination, operation by operation, so
-   that both give the same numbers; the normal law is the shared LudingLaw
+   that both give the same numbers; the normal law is the shared LudingLaw.
+
+   What makes it faster than the generic path, none of which changes a result:
+   - the per-atom data a contact reads and writes (position and radius; velocity,
+     angular velocity, force and torque) are copied into two arrays of small
+     structs first and the forces and torques copied back after: a neighbour
+     then costs two cache misses instead of seven, and it is memory latency,
+     not arithmetic, that bounds this loop;
+   - two passes per atom: the overlap test over all neighbours first (no force
+     arithmetic, so its branch costs little), then the forces of the touching
+     pairs only;
+   - a pair that was not touching keeps its (zero) history: fix neigh/history
+     zeroes the history of every new pair, and only touching pairs write it;
+   - atom i's force and torque stay in locals over its neighbours (added to
+     in the same order, so the sums are the same);
+   - the per-type-pair coefficients are flattened and looked up once per pair.
 ------------------------------------------------------------------------- */
 
 void PairGranularPlugin::compute_fast(int eflag, int vflag)
@@ -216,25 +231,38 @@ void PairGranularPlugin::compute_fast(int eflag, int vflag)
   static constexpr double EPSILON = 1e-10;    // as in gran_sub_mod_tangential.cpp
 
   ev_init(eflag, vflag);
+  const int inum = list->inum;
+  if (inum == 0 || atom->nmax == 0) return;
   const bool history_update = update->setupflag == 0;
   const double dt = update->dt;
 
-  double **x = atom->x;
-  double **v = atom->v;
-  double **f = atom->f;
-  double **omega = atom->omega;
-  double **torque = atom->torque;
-  const double *radius = atom->radius;
-  const double *rmass = atom->rmass;
+  // the copies the kernel works on (see above); forces and torques go back at the end
+  const int nall = atom->nlocal + atom->nghost;
+  if ((int) fast_geometry.size() < nall) {
+    fast_geometry.resize(atom->nmax);
+    fast_motion.resize(atom->nmax);
+  }
+  FastGeometry *geo = fast_geometry.data();
+  FastMotion *mot = fast_motion.data();
+  {
+    double **x = atom->x, **v = atom->v, **omega = atom->omega, **f = atom->f;
+    double **torque = atom->torque;
+    const double *radius = atom->radius;
+    for (int i = 0; i < nall; i++) {
+      geo[i] = {{x[i][0], x[i][1], x[i][2]}, radius[i]};
+      mot[i] = {{v[i][0], v[i][1], v[i][2]},
+                {omega[i][0], omega[i][1], omega[i][2]},
+                {f[i][0], f[i][1], f[i][2]},
+                {torque[i][0], torque[i][1], torque[i][2]}};
+    }
+  }
   const int *type = atom->type;
-  const int *mask = atom->mask;
   const int nlocal = atom->nlocal;
   const int newton_pair = force->newton_pair;
   const double *special_lj = force->special_lj;
   const int ntp1 = atom->ntypes + 1;
   const int size_hist = get_size_history();
 
-  const int inum = list->inum;
   const int *ilist = list->ilist;
   const int *numneigh = list->numneigh;
   int **firstneigh = list->firstneigh;
@@ -248,32 +276,54 @@ void PairGranularPlugin::compute_fast(int eflag, int vflag)
     double *allhistory = firsthistory[i];
     const int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
+    const FastCoeffs *ci = &fast_coeffs[itype * ntp1];
+    const double *xi = geo[i].x;
+    const double radi = geo[i].radius;
+    const double *vi = mot[i].v;
+    const double *wi = mot[i].omega;
+    double fi[3], ti[3];
+    copy3(mot[i].f, fi);
+    copy3(mot[i].torque, ti);
 
+    // pass 1: which neighbours touch i
+    if ((int) fast_touching.size() < jnum) fast_touching.resize(jnum);
+    int *touching = fast_touching.data();
+    int ntouching = 0;
     for (int jj = 0; jj < jnum; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const double *xj = geo[j].x;
+      const double dx = xi[0] - xj[0], dy = xi[1] - xj[1], dz = xi[2] - xj[2];
+      const double radsum = radi + geo[j].radius;
+      const int contact = (dx * dx + dy * dy + dz * dz) < radsum * radsum;
+      // what pass 2 reads of j: requested now, so that the misses of all neighbours overlap
+      __builtin_prefetch(&mot[j], 1);
+      __builtin_prefetch(reinterpret_cast<const char *>(&mot[j]) + sizeof(FastMotion) - 1, 1);
+      if (!contact && touch[jj]) {    // a contact that just opened: its history goes
+        touch[jj] = 0;
+        double *history = &allhistory[size_hist * jj];
+        for (int k = 0; k < size_hist; k++) history[k] = 0.0;
+      }
+      touching[ntouching] = jj;
+      ntouching += contact;
+    }
+
+    // pass 2: the forces of the touching pairs
+    for (int n = 0; n < ntouching; n++) {
+      const int jj = touching[n];
       int j = jlist[jj];
       const double factor_lj = special_lj[sbmask(j)];
       j &= NEIGHMASK;
       if (factor_lj == 0) continue;
+      touch[jj] = 1;
 
       double *history = &allhistory[size_hist * jj];
+      FastMotion &mj = mot[j];
       double dx[3];
-      sub3(x[i], x[j], dx);
+      sub3(xi, geo[j].x, dx);
       const double rsq = lensq3(dx);
-      const double radi = radius[i], radj = radius[j];
+      const double radj = geo[j].radius;
       const double radsum = radi + radj;
-      if (!(rsq < radsum * radsum)) {
-        touch[jj] = 0;
-        for (int k = 0; k < size_hist; k++) history[k] = 0.0;
-        continue;
-      }
-      touch[jj] = 1;
-      const FastCoeffs &c = fast_coeffs[itype * ntp1 + type[j]];
-
-      double mi = rmass[i], mj = rmass[j];
-      double meff = mi * mj / (mi + mj);
-      if (mask[i] & freeze_group_bit) meff = mj;
-      if (mask[j] & freeze_group_bit) meff = mi;
-      (void) meff;    // damping velocity does not use it
+      const FastCoeffs &c = ci[type[j]];
 
       // geometry and relative velocities
       const double Reff = radi * radj / radsum;
@@ -282,11 +332,11 @@ void PairGranularPlugin::compute_fast(int eflag, int vflag)
       const double delta = radsum - r;
       double nx[3], vr[3], vn[3], vt[3], wr[3], vtr[3], temp[3];
       scale3(rinv, dx, nx);
-      sub3(v[i], v[j], vr);
+      sub3(vi, mj.v, vr);
       const double vnnr = dot3(vr, nx);
       scale3(vnnr, nx, vn);
       sub3(vr, vn, vt);
-      scaleadd3(radi, omega[i], radj, omega[j], wr);
+      scaleadd3(radi, wi, radj, mj.omega, wr);
       cross3(wr, nx, temp);
       sub3(vt, temp, vtr);
 
@@ -351,18 +401,26 @@ void PairGranularPlugin::compute_fast(int eflag, int vflag)
       scale3(radj - 0.5 * delta, torquesj);
 
       scale3(factor_lj, forces);
-      add3(f[i], forces, f[i]);
+      add3(fi, forces, fi);
       scale3(factor_lj, torquesi);
-      add3(torque[i], torquesi, torque[i]);
+      add3(ti, torquesi, ti);
       if (newton_pair || j < nlocal) {
-        sub3(f[j], forces, f[j]);
+        sub3(mj.f, forces, mj.f);
         scale3(factor_lj, torquesj);
-        add3(torque[j], torquesj, torque[j]);
+        add3(mj.torque, torquesj, mj.torque);
       }
       if (evflag)
         ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, forces[0], forces[1], forces[2], dx[0],
                      dx[1], dx[2]);
     }
+    copy3(fi, mot[i].f);
+    copy3(ti, mot[i].torque);
+  }
+
+  double **f = atom->f, **torque = atom->torque;
+  for (int i = 0; i < nall; i++) {
+    copy3(mot[i].f, f[i]);
+    copy3(mot[i].torque, torque[i]);
   }
 }
 

@@ -63,6 +63,17 @@ class PairGranularPlugin : public PairGranular {
   int fast_allowed;                       // user setting
   int fast_state;                         // -1: not yet decided for this run, 0: generic, 1: fast
   std::vector<FastCoeffs> fast_coeffs;    // per type pair, (ntypes+1)^2
+  std::vector<int> fast_touching;         // scratch: the touching neighbours of one atom
+  // per-atom copies the kernel works on: what the overlap test reads, and what a contact reads
+  // (velocities) and writes (force, torque), each packed in one struct
+  struct alignas(32) FastGeometry {
+    double x[3], radius;
+  };
+  struct alignas(32) FastMotion {
+    double v[3], omega[3], f[3], torque[3];
+  };
+  std::vector<FastGeometry> fast_geometry;
+  std::vector<FastMotion> fast_motion;
 
   bool setup_fast_path();
   void compute_fast(int, int);
