@@ -4,6 +4,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <regex>
@@ -23,6 +25,33 @@ std::optional<double> LoopTiming::core_us_per_atom_step(std::string_view section
   const auto t = section.empty() ? std::optional<double>(loop_s) : section_s(section);
   if (!t || steps <= 0 || atoms <= 0) return std::nullopt;
   return *t * procs / (static_cast<double>(atoms) * static_cast<double>(steps)) * 1e6;
+}
+
+LoopTiming combined_runs(const std::vector<LoopTiming> &runs)
+{
+  if (runs.empty()) throw std::invalid_argument("combined_runs: no run");
+  LoopTiming out;
+  out.procs = runs.front().procs;
+  double atom_steps = 0.0;
+  for (const auto &r : runs) {
+    if (r.procs != out.procs)
+      throw std::invalid_argument(
+          fmt::format("combined_runs: runs on {} and {} ranks", out.procs, r.procs));
+    out.loop_s += r.loop_s;
+    out.steps += r.steps;
+    atom_steps += static_cast<double>(r.atoms) * static_cast<double>(r.steps);
+    for (const auto &[name, t] : r.sections_s) {
+      auto it = std::find_if(out.sections_s.begin(), out.sections_s.end(),
+                             [&](const auto &s) { return s.first == name; });
+      if (it == out.sections_s.end())
+        out.sections_s.emplace_back(name, t);
+      else
+        it->second += t;
+    }
+  }
+  out.atoms = out.steps > 0 ? std::llround(atom_steps / static_cast<double>(out.steps))
+                            : runs.front().atoms;
+  return out;
 }
 
 std::vector<LoopTiming> read_loop_timings(const std::filesystem::path &file)

@@ -43,6 +43,10 @@ CLI::App *add_timing_command(CLI::App &app, TimingArgs &args)
   cmd->add_option("--run", args.run, "Which run of each log: its index from 1, or 0 for the last")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
+  cmd->add_flag("--all-runs", args.all_runs,
+                "Add up every run of each log, as one job (a fill: drop, settle, cut, settle) "
+                "instead of one run of it")
+      ->excludes(cmd->get_option("--run"));
   cmd->add_flag("--breakdown", args.breakdown,
                 "Also give each label's sections in core-microseconds per atom-step and as shares "
                 "of the loop");
@@ -64,7 +68,9 @@ int run_timing(const TimingArgs &args)
     if (args.run > timings.size())
       throw std::runtime_error(
           fmt::format("{}: --run {}, but the file has {} runs", file, args.run, timings.size()));
-    const auto &t = args.run == 0 ? timings.back() : timings[args.run - 1];
+    const auto t = args.all_runs      ? splitbottom::combined_runs(timings)
+                   : args.run == 0      ? timings.back()
+                                        : timings[args.run - 1];
     const auto core = t.core_us_per_atom_step(args.section);
     if (!core)
       throw std::runtime_error(

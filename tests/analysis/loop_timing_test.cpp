@@ -59,6 +59,25 @@ Nlocal:         8953.5 ave        8964 max        8943 min
   EXPECT_FALSE(t[1].core_us_per_atom_step("Kspace"));
 }
 
+TEST(CombinedRuns, AJobOfSeveralRunsCostsWhatItsRunsCost)
+{
+  LoopTiming drop{10.0, 2, 1000, 20000, {{"Pair", 6.0}, {"Modify", 2.0}}};
+  LoopTiming settle{3.0, 2, 500, 17000, {{"Pair", 2.0}, {"Comm", 0.5}}};
+  const auto job = combined_runs({drop, settle});
+  EXPECT_DOUBLE_EQ(job.loop_s, 13.0);
+  EXPECT_EQ(job.steps, 1500);
+  EXPECT_EQ(job.atoms, 19000); // (20000 x 1000 + 17000 x 500) / 1500
+  EXPECT_DOUBLE_EQ(*job.section_s("Pair"), 8.0);
+  EXPECT_DOUBLE_EQ(*job.section_s("Comm"), 0.5); // a section of one run only still counts
+  // the job's core time per atom-step is its runs' core time over their atom-steps
+  EXPECT_NEAR(*job.core_us_per_atom_step(), 13.0 * 2 / (20000.0 * 1000 + 17000.0 * 500) * 1e6,
+              1e-9);
+  LoopTiming other_ranks = settle;
+  other_ranks.procs = 1;
+  EXPECT_THROW(combined_runs({drop, other_ranks}), std::invalid_argument);
+  EXPECT_THROW(combined_runs({}), std::invalid_argument);
+}
+
 TEST_F(TimingFolder, LiggghtsFormAndBadLines)
 {
   std::ofstream(dir_ / "log.liggghts") << "Loop time of 2 on 1 procs for 500 steps with 26100 "

@@ -27,6 +27,11 @@ struct LoopTiming {
   std::optional<double> core_us_per_atom_step(std::string_view section = {}) const;
 };
 
+// The runs of one job as one run (a fill: drop, settle, cut, settle): loop and section times and
+// steps add up, atoms are the step-weighted mean (the cost per atom-step stays the job's). Throws
+// std::invalid_argument when there is no run or the runs have different rank counts.
+LoopTiming combined_runs(const std::vector<LoopTiming> &runs);
+
 // Every run's timing in a file, in order. Throws std::runtime_error naming the file when it
 // cannot be read or a Loop time line is malformed.
 std::vector<LoopTiming> read_loop_timings(const std::filesystem::path &file);
