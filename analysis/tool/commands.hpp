@@ -254,7 +254,7 @@ int run_stability(const StabilityArgs &args);
 struct TimingArgs {
   std::vector<std::string> logs; // LABEL=FILE
   std::string section, reference, out;
-  std::size_t run = 0; // 0: the last run of each log
+  std::size_t run = 0;   // 0: the last run of each log
   bool all_runs = false; // every run of each log added up (combined_runs)
   bool breakdown = false;
 };

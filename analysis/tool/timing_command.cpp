@@ -68,9 +68,9 @@ int run_timing(const TimingArgs &args)
     if (args.run > timings.size())
       throw std::runtime_error(
           fmt::format("{}: --run {}, but the file has {} runs", file, args.run, timings.size()));
-    const auto t = args.all_runs      ? splitbottom::combined_runs(timings)
-                   : args.run == 0      ? timings.back()
-                                        : timings[args.run - 1];
+    const auto t = args.all_runs   ? splitbottom::combined_runs(timings)
+                   : args.run == 0 ? timings.back()
+                                   : timings[args.run - 1];
     const auto core = t.core_us_per_atom_step(args.section);
     if (!core)
       throw std::runtime_error(
