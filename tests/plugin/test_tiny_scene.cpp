@@ -341,12 +341,18 @@ TEST(SceneDecks, BadKnobsStopBeforeRunning)
   auto count = fill("bad-count", "-var n_mobile -3");
   EXPECT_NE(count.exit_code, 0);
   EXPECT_TRUE(count.contains("n_mobile = -3 must be a whole number >= 0")) << count.output;
+  auto drag = fill("bad-drag", "-var settle_drag -1");
+  EXPECT_NE(drag.exit_code, 0);
+  EXPECT_TRUE(drag.contains("settle_drag = -1 must be >= 0")) << drag.output;
+  auto step = fill("bad-fill-dt", "-var fill_dt_frac 0.5");
+  EXPECT_NE(step.exit_code, 0);
+  EXPECT_TRUE(step.contains("fill_dt_frac = 0.5 must be > 1")) << step.output;
   auto deep = fill("bad-depth", "-var H0 0.05");
   EXPECT_NE(deep.exit_code, 0);
   EXPECT_TRUE(deep.contains("H/Rs = ")) << deep.output;
   EXPECT_TRUE(deep.contains("deep_ok 1")) << deep.output;
   // nothing was created: the checks come before the box
-  for (auto *run : {&neg, &small, &count, &deep}) {
+  for (auto *run : {&neg, &small, &count, &drag, &step, &deep}) {
     EXPECT_EQ(run->output.find("Created orthogonal box"), std::string::npos);
     EXPECT_FALSE(fs::exists(run->dir / "packing.restart"));
   }
