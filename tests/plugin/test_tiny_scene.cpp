@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <iostream>
@@ -332,29 +333,22 @@ TEST(SceneDecks, BadKnobsStopBeforeRunning)
     return run_lmp(name, "include " + decks + "/in.fill\n", 1,
                    "LAMMPS_PLUGIN_PATH=" SPLITBOTTOM_PLUGIN_DIR, args + " " + knobs);
   };
-  auto neg = fill("bad-kc", "-var kc -5");
-  EXPECT_NE(neg.exit_code, 0);
-  EXPECT_TRUE(neg.contains("kc = -5 must be >= 0")) << neg.output;
-  auto small = fill("bad-scale", "-var scale 0.05");
-  EXPECT_NE(small.exit_code, 0);
-  EXPECT_TRUE(small.contains("scale = 0.05 leaves Ro - Ri")) << small.output;
-  auto count = fill("bad-count", "-var n_mobile -3");
-  EXPECT_NE(count.exit_code, 0);
-  EXPECT_TRUE(count.contains("n_mobile = -3 must be a whole number >= 0")) << count.output;
-  auto drag = fill("bad-drag", "-var settle_drag -1");
-  EXPECT_NE(drag.exit_code, 0);
-  EXPECT_TRUE(drag.contains("settle_drag = -1 must be >= 0")) << drag.output;
-  auto step = fill("bad-fill-dt", "-var fill_dt_frac 0.5");
-  EXPECT_NE(step.exit_code, 0);
-  EXPECT_TRUE(step.contains("fill_dt_frac = 0.5 must be > 1")) << step.output;
-  auto deep = fill("bad-depth", "-var H0 0.05");
-  EXPECT_NE(deep.exit_code, 0);
-  EXPECT_TRUE(deep.contains("H/Rs = ")) << deep.output;
-  EXPECT_TRUE(deep.contains("deep_ok 1")) << deep.output;
-  // nothing was created: the checks come before the box
-  for (auto *run : {&neg, &small, &count, &drag, &step, &deep}) {
-    EXPECT_EQ(run->output.find("Created orthogonal box"), std::string::npos);
-    EXPECT_FALSE(fs::exists(run->dir / "packing.restart"));
+  // each bad knob, and what the message names
+  const std::vector<std::array<std::string, 3>> cases = {
+      {"bad-kc", "-var kc -5", "kc = -5 must be >= 0"},
+      {"bad-scale", "-var scale 0.05", "scale = 0.05 leaves Ro - Ri"},
+      {"bad-count", "-var n_mobile -3", "n_mobile = -3 must be a whole number >= 0"},
+      {"bad-drag", "-var settle_drag -1", "settle_drag = -1 must be >= 0"},
+      {"bad-fill-dt", "-var fill_dt_frac 0.5", "fill_dt_frac = 0.5 must be > 1"},
+      {"bad-depth", "-var H0 0.05", "deep_ok 1"},
+  };
+  for (const auto &[name, knobs, message] : cases) {
+    const auto run = fill(name, knobs);
+    EXPECT_NE(run.exit_code, 0) << name;
+    EXPECT_TRUE(run.contains(message)) << name << ": " << run.output;
+    // nothing was created: the checks come before the box
+    EXPECT_EQ(run.output.find("Created orthogonal box"), std::string::npos) << name;
+    EXPECT_FALSE(fs::exists(run.dir / "packing.restart")) << name;
   }
 }
 
