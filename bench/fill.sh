@@ -30,7 +30,7 @@ declare -A ways=([decks]="-var fill_dt_frac 25 -var settle_drag 0"
   [fast]="-var fill_dt_frac 12.5 -var settle_drag 50")
 order=(decks fast)
 columns=(Atoms v_nmobile v_height v_phi c_coord)
-decks=$root/inputs/split-bottom
+deckdir=$root/inputs/split-bottom
 
 logs=()
 rows="# way      seed   grains   mobile  height_m  packing_fraction  contacts_per_grain"$'\n'
@@ -40,13 +40,13 @@ for seed in $seeds; do
     if [[ ! -f $dir/packing.restart ]]; then
       rm -rf "$dir" && mkdir -p "$dir"
       # shellcheck disable=SC2086 # the way's words are -var pairs
-      (cd "$dir" && "${mpi[@]}" "$LMP" -nocite -log fill.log -in "$decks/in.fill" \
-        -var deckdir "$decks" -var scale "$scale" -var seed "$seed" \
+      (cd "$dir" && "${mpi[@]}" "$LMP" -nocite -log fill.log -in "$deckdir/in.fill" \
+        -var deckdir "$deckdir" -var scale "$scale" -var seed "$seed" \
         -var packing packing.restart.part ${ways[$way]} >screen.txt 2>&1) ||
         { tail -n 5 "$dir/screen.txt" >&2; echo "fill: the $way fill of seed $seed failed" >&2; exit 1; }
       mv "$dir/packing.restart.part" "$dir/packing.restart"
     fi
-    (cd "$dir" && "$LMP" -nocite -log stats.log -in "$here/packing-stats.lmp" -var deckdir "$decks" \
+    (cd "$dir" && "$LMP" -nocite -log stats.log -in "$here/packing-stats.lmp" -var deckdir "$deckdir" \
       -var scale "$scale" -var packing packing.restart >/dev/null) ||
       { echo "fill: no statistics of $dir/packing.restart" >&2; exit 1; }
     logs+=(--log "$way=$dir/fill.log")

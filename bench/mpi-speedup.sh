@@ -39,15 +39,14 @@ for round in $(seq 1 "$rounds"); do
     logs+=(--log "np$n=$dir/screen.txt")
   done
   [[ -n $pair ]] || continue
-  pids=()
+  declare -A pid=()
   for copy in a b; do
     short_shear "$work/$scene-np1-pair$copy-round$round" 1 "$scale" "$packing" "$kc" "$angle" &
-    pids+=($!)
+    pid[$copy]=$!
   done
   for copy in a b; do
     dir=$work/$scene-np1-pair$copy-round$round
-    wait "${pids[0]}" || { tail -n 5 "$dir/screen.txt" >&2; echo "mpi-speedup: a paired 1-rank run failed" >&2; exit 1; }
-    pids=("${pids[@]:1}")
+    wait "${pid[$copy]}" || { tail -n 5 "$dir/screen.txt" >&2; echo "mpi-speedup: a paired 1-rank run failed" >&2; exit 1; }
     logs+=(--log "np1-pair=$dir/screen.txt")
   done
 done

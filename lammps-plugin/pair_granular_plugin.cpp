@@ -212,9 +212,11 @@ bool PairGranularPlugin::setup_fast_path()
    What makes it faster than the generic path, none of which changes a result:
    - the per-atom data a contact reads and writes (position and radius; velocity,
      angular velocity, force and torque) are copied into two arrays of small
-     structs first and the forces and torques copied back after: a neighbour
-     then costs two cache misses instead of seven, and it is memory latency,
-     not arithmetic, that bounds this loop;
+     structs first and the forces and torques copied back after: a neighbour's
+     data then lie in two structs (and its type) instead of six arrays, and it
+     is memory latency, not arithmetic, that bounds this loop (perf: the
+     hottest instructions are the loads of the neighbour's position and
+     velocity);
    - two passes per atom: the overlap test over all neighbours first (no force
      arithmetic, so its branch costs little), then the forces of the touching
      pairs only;
