@@ -87,6 +87,7 @@ add_executable(sbtool
   tool/floor_command.cpp
   tool/forces_command.cpp
   tool/gnuplot.cpp
+  tool/medians_command.cpp
   tool/plot_command.cpp
   tool/snapshot_command.cpp
   tool/stability_command.cpp

@@ -29,43 +29,37 @@ done
 [[ -f $run/scene.env ]] || { echo "coarse-graining: $run is not a finished run" >&2; exit 2; }
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-declare -A rate
+label() { # the kernel's name: WIDTH:FINE, or stress:FINE
+  local w=${1%%:*} how
+  how=$([[ ${1##*:} == 0 ]] && echo "per grain" || echo "fine grid w/4")
+  if [[ $w == stress ]]; then echo "stress (w = a, $how)"
+  elif [[ $w == 0 ]]; then echo "plain bins"
+  else echo "Gaussian w = $w a, $how"; fi
+}
+rates=() fits=()
 variants="0:0 0.5:0 0.5:0.25 1:0 1:0.25 2:0 2:0.25"
 for round in $(seq 1 "$rounds"); do
   for v in $variants; do
     line=$("$sbtool" coarse --run "$run" --width "${v%%:*}" --fine "${v##*:}" --skip-angle 0 \
       --out "$work/cg.csv")
     echo "$line" >"$work/coarse.txt"
-    rate[$v]+="$(echo "$line" | sed -n 's/.*: \([0-9.e+]*\) grain samples\/s.*/\1/p') "
+    rates+=(--sample "$(label "$v")=$(echo "$line" | sed -n 's/.*: \([0-9.e+]*\) grain samples\/s.*/\1/p')")
   done
   for fine in 0 0.25; do
     line=$("$sbtool" stress --run "$run" --width 1 --fine "$fine" --skip-angle 0 \
       --out "$work/stress.csv" | sed -n 2p)
-    rate[stress:$fine]+="$(echo "$line" | sed -n 's/.*(\([0-9.e+]*\) samples\/s).*/\1/p') "
+    rates+=(--sample "$(label "stress:$fine")=$(echo "$line" | sed -n 's/.*(\([0-9.e+]*\) samples\/s).*/\1/p')")
   done
 done
-median() { tr ' ' '\n' | sed '/^$/d' | sort -g | awk '{ v[NR] = $1 } END { print v[int((NR + 1) / 2)] }'; }
 "$sbtool" fields --run "$run" --out "$work/profile.csv" --json "$work/fields.json" >/dev/null
-fit_times=()
+TIMEFORMAT=%R # bash's `time`: the elapsed seconds alone
 for round in $(seq 1 "$rounds"); do
-  t0=$(date +%s.%N)
-  "$sbtool" fit --profile "$work/profile.csv" --H auto --fields "$work/fields.json" --Rs auto \
-    --zmin 0.1 --zmax 0.9 >/dev/null || true
-  t1=$(date +%s.%N)
-  fit_times+=("$(awk -v a="$t0" -v b="$t1" 'BEGIN { printf "%.3f", b - a }')")
+  t=$({ time "$sbtool" fit --profile "$work/profile.csv" --H auto --fields "$work/fields.json" \
+    --Rs auto --zmin 0.1 --zmax 0.9 >/dev/null 2>&1 || true; } 2>&1)
+  fits+=(--sample "all fits (erf per height, Unger, Ries; process included)=$t")
 done
-base=$(echo "${rate[0:0]}" | median)
 {
   echo "# bench/coarse-graining.sh ${run#"$root"/} --rounds $rounds (one core; $(cut -d, -f1-2 "$work/coarse.txt") per variant; $(grep -c . "$work/profile.csv") profile cells)"
-  printf '%-40s %16s %12s\n' "kernel" "samples/s" "vs bins"
-  for v in $variants stress:0 stress:0.25; do
-    m=$(echo "${rate[$v]}" | median)
-    w=${v%%:*} fine=${v##*:}
-    how=$([[ $fine == 0 ]] && echo "per grain" || echo "fine grid w/4")
-    if [[ $w == stress ]]; then label="stress (w = a, $how)"
-    elif [[ $w == 0 ]]; then label="plain bins"
-    else label="Gaussian w = $w a, $how"; fi
-    printf '%-40s %16.3g %12.2f\n' "$label" "$m" "$(awk -v a="$m" -v b="$base" 'BEGIN { print a / b }')"
-  done
-  echo "all fits (erf per height, Unger, Ries), median of $rounds: $(printf '%s\n' "${fit_times[@]}" | sort -g | sed -n "$(( (rounds + 1) / 2 ))p") s (process included)"
+  "$sbtool" medians --measure "throughput, samples/s" "${rates[@]}"
+  "$sbtool" medians --measure "wall time, s" "${fits[@]}"
 } | tee "$report"

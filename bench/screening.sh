@@ -9,6 +9,7 @@
 # Variants (name: what differs from the reference, seed 4711):
 #   ref-s4711 ref-s1 ref-s2   the reference set, packings filled with seeds 4711, 1 and 2
 #   kp110                     kp = 110 N/m (a new fill: the fill's unloading branch changes)
+#   kp110-s1 kp110-s2         the same on packings filled with seeds 1 and 2 (its scatter)
 #   spring                    tangential spring kt = 2/7 k1 (the reference packing)
 #   luding                    friction limit mu |f_n + kc delta| (the reference packing)
 #   dt25                      dt = t_c/25
@@ -42,7 +43,7 @@ runs=$root/out/screening
 results=$root/bench/results/screening
 np=2
 only=
-all_variants="ref-s4711 ref-s1 ref-s2 base-floor-s4711 base-floor-s1 base-floor-s2 range-s4711 range-s1 range-s2 spring luding dt25 kp110 rate1 long count stiff-floor rate0.16"
+all_variants="ref-s4711 ref-s1 ref-s2 base-floor-s4711 base-floor-s1 base-floor-s2 range-s4711 range-s1 range-s2 spring luding dt25 kp110 kp110-s1 kp110-s2 rate1 long count stiff-floor rate0.16"
 while [[ $# -gt 0 ]]; do
   case $1 in
     --runs) runs=${2:?}; shift 2 ;;
@@ -64,6 +65,7 @@ knobs() {
   case $1 in
     ref-s*) echo "--var seed=${1#ref-s}" ;;
     kp110) echo "--var seed=4711 --var kp=110" ;;
+    kp110-s*) echo "--var seed=${1#kp110-s} --var kp=110" ;;
     spring) echo "--packing $(ref_packing) --var tangential=spring" ;;
     luding) echo "--packing $(ref_packing) --var normal_model=luding" ;;
     dt25) echo "--packing $(ref_packing) --var dt_frac=25" ;;
@@ -136,6 +138,8 @@ if [[ ${#refs[@]} -ge 4 ]]; then
   for d in "$results"/*/kc*/; do
     v=$(basename "$(dirname "$d")")
     [[ -z $(reanalysed "$v") ]] || continue # the same runs as ref-s*
+    # a committed study's runs need not be here: keep the windows of the runs that are not
+    [[ -f $runs/$v/half/$(basename "$d")/scene.env ]] || continue
     "$sbtool" windows --run "$runs/$v/half/$(basename "$d")" --csv "$d/windows.csv" >"$d/windows.txt" 2>&1 || true
   done
 fi

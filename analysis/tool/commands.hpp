@@ -261,4 +261,12 @@ struct TimingArgs {
 CLI::App *add_timing_command(CLI::App &app, TimingArgs &args);
 int run_timing(const TimingArgs &args);
 
+struct MediansArgs {
+  std::vector<std::string> samples; // LABEL=VALUE
+  std::string reference, out;
+  std::string measure = "value";
+};
+CLI::App *add_medians_command(CLI::App &app, MediansArgs &args);
+int run_medians(const MediansArgs &args);
+
 } // namespace sbtool

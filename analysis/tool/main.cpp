@@ -37,6 +37,7 @@ int main(int argc, char **argv)
   sbtool::StabilityArgs stability_args;
   sbtool::ThermoArgs thermo_args;
   sbtool::TimingArgs timing_args;
+  sbtool::MediansArgs medians_args;
   auto *convert = sbtool::add_convert_command(app, convert_args);
   auto *fields = sbtool::add_fields_command(app, fields_args);
   auto *fit = sbtool::add_fit_command(app, fit_args);
@@ -56,6 +57,7 @@ int main(int argc, char **argv)
   auto *stability = sbtool::add_stability_command(app, stability_args);
   auto *thermo = sbtool::add_thermo_command(app, thermo_args);
   auto *timing = sbtool::add_timing_command(app, timing_args);
+  auto *medians = sbtool::add_medians_command(app, medians_args);
 
   try {
     app.parse(argc, argv);
@@ -85,6 +87,7 @@ int main(int argc, char **argv)
     if (*stability) return sbtool::run_stability(stability_args);
     if (*thermo) return sbtool::run_thermo(thermo_args);
     if (*timing) return sbtool::run_timing(timing_args);
+    if (*medians) return sbtool::run_medians(medians_args);
   } catch (const std::exception &e) {
     fmt::print(stderr, "sbtool: error: {}\n", e.what());
     return sbtool::exit_usage;

@@ -134,6 +134,39 @@ TEST_F(SbtoolCli, TimingSetsLabelsAgainstTheReference)
   EXPECT_EQ(run("timing --log " + path("slow.log")).exit_code, 2); // no label
 }
 
+TEST_F(SbtoolCli, MediansSetsLabelsAgainstTheReference)
+{
+  // three rounds of "bins" (median 10) and of "gauss" (median 2, the mean of neither 1 nor 7)
+  auto r = run("medians --measure 'samples/s' --sample bins=12 --sample gauss=7 --sample bins=10 "
+               "--sample gauss=2 --sample bins=9 --sample gauss=1 --out " +
+               path("medians.txt"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_CONTAINS(r.output, "# samples/s: median over rounds; vs_ref = that over bins's");
+  EXPECT_CONTAINS(r.output, "bins            10    1.000   12 10 9");
+  EXPECT_CONTAINS(r.output, "gauss            2    0.200   7 2 1");
+  std::ifstream in(path("medians.txt"));
+  const std::string file((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(file, r.output);
+  r = run("medians --sample a=1 --sample 'w = 2 a=4' --reference 'w = 2 a'");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_CONTAINS(r.output, "a                  1    0.250");
+  EXPECT_CONTAINS(r.output, "w = 2 a            4    1.000");
+  // bad samples and references are named
+  r = run("medians --sample a=1.5x");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_CONTAINS(r.output, "--sample a=1.5x: '1.5x' is not a number");
+  r = run("medians --sample a=nan");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_CONTAINS(r.output, "'nan' is not a number");
+  r = run("medians --sample a=1 --reference c");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_CONTAINS(r.output, "--reference c: no such label");
+  r = run("medians --sample a=0 --sample b=1");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_CONTAINS(r.output, "--reference a: its median is 0");
+  EXPECT_EQ(run("medians --sample 3").exit_code, 2); // no label
+}
+
 TEST_F(SbtoolCli, ThermoPrintsTheAskedColumnsOfTheLastRun)
 {
   std::ofstream(dir_ / "run.log") << "Step Atoms c_contacts c_fmax\n0 10 4 0.5\n10 10 6 0.25\n"
