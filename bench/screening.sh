@@ -13,6 +13,7 @@
 #   spring                    tangential spring kt = 2/7 k1 (the reference packing)
 #   luding                    friction limit mu |f_n + kc delta| (the reference packing)
 #   dt25                      dt = t_c/25
+#   rate2                     rotation 2 x 2 pi 0.01 rad/s (2 times slower, 2 times the steps)
 #   rate1                     rotation 2 pi 0.01 rad/s (4 times slower, 4 times the steps)
 #   rate0.16                  rotation 0.01 rad/s, the paper's text (25 times the steps)
 #   long                      1.5 rad instead of 0.5
@@ -43,7 +44,7 @@ runs=$root/out/screening
 results=$root/bench/results/screening
 np=2
 only=
-all_variants="ref-s4711 ref-s1 ref-s2 base-floor-s4711 base-floor-s1 base-floor-s2 range-s4711 range-s1 range-s2 spring luding dt25 kp110 kp110-s1 kp110-s2 rate1 long count stiff-floor rate0.16"
+all_variants="ref-s4711 ref-s1 ref-s2 base-floor-s4711 base-floor-s1 base-floor-s2 range-s4711 range-s1 range-s2 spring luding dt25 kp110 kp110-s1 kp110-s2 rate2 rate1 long count stiff-floor rate0.16"
 while [[ $# -gt 0 ]]; do
   case $1 in
     --runs) runs=${2:?}; shift 2 ;;
@@ -69,6 +70,7 @@ knobs() {
     spring) echo "--packing $(ref_packing) --var tangential=spring" ;;
     luding) echo "--packing $(ref_packing) --var normal_model=luding" ;;
     dt25) echo "--packing $(ref_packing) --var dt_frac=25" ;;
+    rate2) echo "--packing $(ref_packing) --var speedup=2" ;;
     rate1) echo "--packing $(ref_packing) --var speedup=1" ;;
     rate0.16) echo "--packing $(ref_packing) --var speedup=0.159154943091895" ;;
     long) echo "--packing $(ref_packing) --var angle=1.5" ;;
@@ -123,7 +125,10 @@ for d in "$results"/*/; do
   # the variants on a reference run's packing, paired with that run (packing scatter drops out)
   r=$(reanalysed "$v")
   case $v in
-    spring | luding | dt25 | rate1 | rate0.16 | long | stiff-floor) r=ref-s4711 ;;
+    spring | luding | dt25 | rate2 | rate1 | rate0.16 | long | stiff-floor) r=ref-s4711 ;;
+    # kp enters the fill: not the same packing, but the reference's seed (pooled over seeds)
+    kp110) r=ref-s4711 ;;
+    kp110-s*) r=ref-s${v#kp110-s} ;;
   esac
   [[ -z $r ]] || paired+=(--paired "$v=$r")
 done

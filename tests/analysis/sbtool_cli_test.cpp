@@ -152,18 +152,17 @@ TEST_F(SbtoolCli, MediansSetsLabelsAgainstTheReference)
   EXPECT_CONTAINS(r.output, "a                  1    0.250");
   EXPECT_CONTAINS(r.output, "w = 2 a            4    1.000");
   // bad samples and references are named
-  r = run("medians --sample a=1.5x");
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_CONTAINS(r.output, "--sample a=1.5x: '1.5x' is not a number");
-  r = run("medians --sample a=nan");
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_CONTAINS(r.output, "'nan' is not a number");
-  r = run("medians --sample a=1 --reference c");
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_CONTAINS(r.output, "--reference c: no such label");
-  r = run("medians --sample a=0 --sample b=1");
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_CONTAINS(r.output, "--reference a: its median is 0");
+  const std::pair<const char *, const char *> bad[] = {
+      {"--sample a=1.5x", "--sample a=1.5x: '1.5x' is not a number"},
+      {"--sample a=nan", "'nan' is not a number"},
+      {"--sample a=1 --reference c", "--reference c: no such label"},
+      {"--sample a=0 --sample b=1", "--reference a: its median is 0"},
+  };
+  for (const auto &[args, message] : bad) {
+    r = run(std::string("medians ") + args);
+    EXPECT_EQ(r.exit_code, 2) << args;
+    EXPECT_CONTAINS(r.output, message);
+  }
   EXPECT_EQ(run("medians --sample 3").exit_code, 2); // no label
 }
 
