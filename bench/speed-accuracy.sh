@@ -62,8 +62,9 @@ run_variant() {
     mkdir -p "$out/packings" && cp "$runs"/packings/"$scene"-* "$out/packings/" 2>/dev/null || true
   fi
   local dest=$out/$scene/kc0
+  # the study's reference is t_c/25 (the decks' default when it was made); a dt variant overrides it
   [[ -f $dest/scene.env ]] || "$ROOT/inputs/run-scene" --scene "$scene" --kc 0 --np "$np" \
-    --out "$out" "${extra[@]}" >/dev/null || return 1
+    --out "$out" --var dt_frac=25 "${extra[@]}" >/dev/null || return 1
   echo "$dest"
 }
 
