@@ -11,31 +11,54 @@ with the measured inputs given on the command line: W (the work that shares out)
 on one rank), c_g (cost per ghost-step, an upper bound) and f(P) (imbalance, bench/decomposition.sh).
 
   bench/scaling-projection.py --W 0.275 --other1 0.016 --cg 0.77 \
-      --grid-imbalance 4:1.004,16:1.21,64:1.56 --slab-imbalance 4:1.0,16:1.001,64:1.004
+      --grid-imbalance 4:1.004,16:1.21,64:1.56 --slab-imbalance 4:1.0,16:1.001,64:1.004 \
+      --parameters bench/results/screening/ref-s4711/kc0/parameters.txt --grains 144677
+
+The cell, the grain radii and the steps per 0.5 rad come from a run's parameters.txt (in.shear
+writes it; any scale: the cell is scaled to the paper's), the grain count of the paper scene
+from --grains (a fill's count).
 """
 import argparse
 import bisect
 import math
 
-RI, RO, A0 = 0.0147, 0.11, 0.0011  # m, the paper cell (parameters.lmp), mean radius
-AMAX = 2 * A0 / 1.5
-DELTA = 2 * AMAX + 0.3 * 0.5 * AMAX  # cutoff + skin (0.3 a_min)
-N_GRAINS, STEPS = 144677, 137630  # the paper scene; 0.5 rad at t_c/12.5
 
 
-def ring_points(scale=1.0, n=600):
-    side = 2 * (scale * RO + 2 * AMAX)
+class Cell:
+    """The paper cell (scale 1) and the ghost shell's width, from a run's parameters.txt."""
+
+    def __init__(self, path):
+        p = {}
+        with open(path) as f:
+            for line in f:
+                if "=" in line and not line.startswith("#"):
+                    k, v = line.strip().split("=", 1)
+                    p[k] = v
+        try:
+            scale = float(p["cell.scale"])
+            self.ri = float(p["cell.inner_radius_m"]) / scale
+            self.ro = float(p["cell.outer_radius_m"]) / scale
+            self.amax = float(p["grains.max_radius_m"])
+            amin = float(p["grains.min_radius_m"])
+            self.steps = round(float(p["drive.steps"]) * 0.5 / float(p["drive.angle_rad"]))
+        except (KeyError, ValueError) as e:
+            raise SystemExit(f"scaling-projection: {path}: no usable {e}")
+        self.delta = 2 * self.amax + 0.3 * amin  # the pair cutoff + the skin (in.shear: 0.3 a_min)
+
+
+def ring_points(cell, scale=1.0, n=600):
+    side = 2 * (scale * cell.ro + 2 * cell.amax)
     pts = []
     for i in range(n):
         x = (i + 0.5) / n * side - side / 2
         for j in range(n):
             y = (j + 0.5) / n * side - side / 2
-            if scale * RI < math.hypot(x, y) < scale * RO:
+            if scale * cell.ri < math.hypot(x, y) < scale * cell.ro:
                 pts.append((x, y))
     return pts, side
 
 
-def grid_ghosts(pts, side, p1):
+def grid_ghosts(pts, side, p1, delta):
     cell = side / p1
     owned, ghosts = 0, 0
     for x, y in pts:
@@ -50,11 +73,11 @@ def grid_ghosts(pts, side, p1):
                 x0, y0 = -side / 2 + c * cell, -side / 2 + d * cell
                 dx = max(x0 - x, x - (x0 + cell), 0)
                 dy = max(y0 - y, y - (y0 + cell), 0)
-                ghosts += math.hypot(dx, dy) < DELTA
+                ghosts += math.hypot(dx, dy) < delta
     return ghosts / owned
 
 
-def slab_ghosts(pts, side, p):
+def slab_ghosts(pts, side, p, delta):
     xs = sorted(x for x, _ in pts)
     cuts = [xs[k * len(xs) // p] for k in range(1, p)]
     edges = [-side] + cuts + [side]
@@ -62,7 +85,7 @@ def slab_ghosts(pts, side, p):
     for x in xs:
         s = bisect.bisect(cuts, x)
         ghosts += sum(1 for t in range(p) if t != s and
-                      max(edges[t] - x, x - edges[t + 1], 0) < DELTA)
+                      max(edges[t] - x, x - edges[t + 1], 0) < delta)
     return ghosts / len(xs)
 
 
@@ -77,23 +100,28 @@ def main():
     ap.add_argument("--cg", type=float, required=True)
     ap.add_argument("--grid-imbalance", type=pairs, required=True)
     ap.add_argument("--slab-imbalance", type=pairs, required=True)
+    ap.add_argument("--parameters", required=True, help="a run's parameters.txt")
+    ap.add_argument("--grains", type=int, required=True, help="grains of the paper scene")
     a = ap.parse_args()
-    pts, side = ring_points()
+    cell = Cell(a.parameters)
+    work = a.grains * cell.steps  # atom-steps of 0.5 rad
+    pts, side = ring_points(cell)
     serial = a.W + a.other1
     print("| decomposition | ranks | f | ghosts/grain | efficiency | wall time of 0.5 rad (min) |")
     print("|---|---|---|---|---|---|")
     for name, imbalance in (("grid", a.grid_imbalance), ("slabs", a.slab_imbalance)):
         for p, f in sorted(imbalance.items()):
-            g = grid_ghosts(pts, side, round(math.sqrt(p))) if name == "grid" else \
-                slab_ghosts(pts, side, p)
+            g = grid_ghosts(pts, side, round(math.sqrt(p)), cell.delta) if name == "grid" else \
+                slab_ghosts(pts, side, p, cell.delta)
             hi = a.W * f + a.other1
             lo = hi + a.cg * g
-            minutes = [c * 1e-6 * N_GRAINS * STEPS / p / 60 for c in (hi, lo)]
+            minutes = [c * 1e-6 * work / p / 60 for c in (hi, lo)]
             print(f"| {name} | {p} | {f:.2f} | {g:.2f} | {serial / lo:.2f} - {serial / hi:.2f} | "
                   f"{minutes[0]:.0f} - {minutes[1]:.0f} |")
-    print(f"serial: {serial * 1e-6 * N_GRAINS * STEPS / 60:.0f} min")
-    half, half_side = ring_points(0.5)
-    print(f"for c_g: the half cell on 2 ranks (2 slabs) has {slab_ghosts(half, half_side, 2):.3f} "
+    print(f"serial: {serial * 1e-6 * work / 60:.0f} min")
+    half, half_side = ring_points(cell, 0.5)
+    print(f"for c_g: the half cell on 2 ranks (2 slabs) has "
+          f"{slab_ghosts(half, half_side, 2, cell.delta):.3f} "
           "ghosts per grain")
 
 
