@@ -10,6 +10,9 @@
 #   ref-s4711 ref-s1 ref-s2   the reference set, packings filled with seeds 4711, 1 and 2
 #   kp110                     kp = 110 N/m (a new fill: the fill's unloading branch changes)
 #   kp110-s1 kp110-s2         the same on packings filled with seeds 1 and 2 (its scatter)
+#   kp110-kc75-s1 kp110-kc75-s2
+#                             kp = 110 at kc = 75 instead of 50 (Bo about 2.9, the reference's at
+#                             kc = 50): the kp110 runs of that seed with a kc = 75 shear added
 #   spring                    tangential spring kt = 2/7 k1 (the reference packing)
 #   luding                    friction limit mu |f_n + kc delta| (the reference packing)
 #   dt25                      dt = t_c/25
@@ -17,6 +20,8 @@
 #   rate1                     rotation 2 pi 0.01 rad/s (4 times slower, 4 times the steps)
 #   rate0.16                  rotation 0.01 rad/s, the paper's text (25 times the steps)
 #   long                      1.5 rad instead of 0.5
+#   sparse-profile            the velocity profile sampled about 100 times per block (the decks'
+#                             default now) instead of every 10 steps: the same trajectory
 #   stiff-floor               a floor of 5000 N/m under the mobile grains (the reference packing):
 #                             holds the grains wedged into the glued bottom's gaps at the split
 #   count                     the paper's mobile grain count, 4 x 34518 scaled by the cell's volume
@@ -44,7 +49,7 @@ runs=$root/out/screening
 results=$root/bench/results/screening
 np=2
 only=
-all_variants="ref-s4711 ref-s1 ref-s2 base-floor-s4711 base-floor-s1 base-floor-s2 range-s4711 range-s1 range-s2 spring luding dt25 kp110 kp110-s1 kp110-s2 rate2 rate1 long count stiff-floor rate0.16"
+all_variants="ref-s4711 ref-s1 ref-s2 base-floor-s4711 base-floor-s1 base-floor-s2 range-s4711 range-s1 range-s2 spring luding dt25 kp110 kp110-s1 kp110-s2 kp110-kc75-s1 kp110-kc75-s2 rate2 rate1 long sparse-profile count stiff-floor rate0.16"
 while [[ $# -gt 0 ]]; do
   case $1 in
     --runs) runs=${2:?}; shift 2 ;;
@@ -57,7 +62,8 @@ while [[ $# -gt 0 ]]; do
 done
 runs=$(realpath -m "$runs") results=$(realpath -m "$results")
 variants=${only:-$all_variants}
-base=(--scene half --np "$np" --var dt_frac=12.5)
+# the study's runs sample the profile every 10 steps (the decks' default when it was made)
+base=(--scene half --np "$np" --var dt_frac=12.5 --var profile_nevery=10)
 
 # the reference packing (seed 4711), shared by the variants that change only the shear
 ref_packing() { "$root/inputs/run-scene" "${base[@]}" --var seed=4711 --fill-only --out "$runs/ref-s4711"; }
@@ -67,6 +73,7 @@ knobs() {
     ref-s*) echo "--var seed=${1#ref-s}" ;;
     kp110) echo "--var seed=4711 --var kp=110" ;;
     kp110-s*) echo "--var seed=${1#kp110-s} --var kp=110" ;;
+    kp110-kc75-s*) echo "--var seed=${1#kp110-kc75-s} --var kp=110" ;;
     spring) echo "--packing $(ref_packing) --var tangential=spring" ;;
     luding) echo "--packing $(ref_packing) --var normal_model=luding" ;;
     dt25) echo "--packing $(ref_packing) --var dt_frac=25" ;;
@@ -74,6 +81,7 @@ knobs() {
     rate1) echo "--packing $(ref_packing) --var speedup=1" ;;
     rate0.16) echo "--packing $(ref_packing) --var speedup=0.159154943091895" ;;
     long) echo "--packing $(ref_packing) --var angle=1.5" ;;
+    sparse-profile) echo "--packing $(ref_packing) --var profile_nevery=0" ;;
     count) echo "--var seed=4711 --var n_mobile=17259 --var fill_excess=1.6" ;; # 1.25 makes 17189
     stiff-floor) echo "--packing $(ref_packing) --var floor_k=5000" ;;
     base-floor-s*) echo "--var seed=${1#base-floor-s}" ;; # the ref-s* run itself, analysed differently
@@ -90,6 +98,15 @@ reanalysed() {
   esac
 }
 
+# the run folder of a variant that adds a kc to another's runs (its kc = 0 is that variant's)
+runs_of() {
+  case $1 in
+    kp110-kc75-s*) echo "kp110-s${1#kp110-kc75-s}" ;;
+  esac
+}
+# the kc of a variant's runs
+kcs_of() { case $1 in kp110-kc75-s*) echo "0 75" ;; *) echo "0 50" ;; esac; }
+
 source "$root/tools/toolchain.sh"
 need_sbtool
 sbtool=$SBTOOL
@@ -97,14 +114,20 @@ failed=0
 for v in $variants; do
   k=$(knobs "$v") || exit 2
   runv=$(reanalysed "$v")
+  [[ -n $runv ]] || runv=$(runs_of "$v")
   runv=${runv:-$v}
-  for kc in 0 50; do
+  for kc in $(kcs_of "$v"); do
     case $v in
       base-floor-s*) analysis=(--base floor) ;;
       range-s*) analysis=(--zmax "$([[ $kc == 0 ]] && echo 1.0 || echo 0.6)") ;; # Bo 0 and 2.9
       *) analysis=() ;;
     esac
     run=$runs/$runv/half/kc$kc dest=$results/$v/kc$kc
+    if [[ $kc == 0 && -n $(runs_of "$v") && -d $results/$runv/kc0 ]]; then
+      # the same run as that variant's kc = 0: its analysis, linked
+      mkdir -p "$results/$v" && ln -sfn "../$runv/kc0" "$dest"
+      continue
+    fi
     if [[ ! -f $run/scene.env ]]; then
       # shellcheck disable=SC2086
       "$root/inputs/run-scene" "${base[@]}" --kc "$kc" $k --out "$runs/$runv" ||
@@ -125,10 +148,11 @@ for d in "$results"/*/; do
   # the variants on a reference run's packing, paired with that run (packing scatter drops out)
   r=$(reanalysed "$v")
   case $v in
-    spring | luding | dt25 | rate2 | rate1 | rate0.16 | long | stiff-floor) r=ref-s4711 ;;
+    spring | luding | dt25 | rate2 | rate1 | rate0.16 | long | sparse-profile | stiff-floor) r=ref-s4711 ;;
     # kp enters the fill: not the same packing, but the reference's seed (pooled over seeds)
     kp110) r=ref-s4711 ;;
     kp110-s*) r=ref-s${v#kp110-s} ;;
+    kp110-kc75-s*) r=ref-s${v#kp110-kc75-s} ;; # at about the reference's Bo
   esac
   [[ -z $r ]] || paired+=(--paired "$v=$r")
 done
@@ -142,10 +166,12 @@ if [[ ${#refs[@]} -ge 4 ]]; then
     --csv "$results/compare.csv" >/dev/null
   for d in "$results"/*/kc*/; do
     v=$(basename "$(dirname "$d")")
-    [[ -z $(reanalysed "$v") ]] || continue # the same runs as ref-s*
+    [[ -z $(reanalysed "$v") && ! -L ${d%/} ]] || continue # the same runs as another variant's
+    runv=$(runs_of "$v")
+    runv=${runv:-$v}
     # a committed study's runs need not be here: keep the windows of the runs that are not
-    [[ -f $runs/$v/half/$(basename "$d")/scene.env ]] || continue
-    "$sbtool" windows --run "$runs/$v/half/$(basename "$d")" --csv "$d/windows.csv" >"$d/windows.txt" 2>&1 || true
+    [[ -f $runs/$runv/half/$(basename "$d")/scene.env ]] || continue
+    "$sbtool" windows --run "$runs/$runv/half/$(basename "$d")" --csv "$d/windows.csv" >"$d/windows.txt" 2>&1 || true
   done
 fi
 # the command that regenerates the whole study (finished runs are kept, so it only fills gaps)

@@ -277,22 +277,32 @@ TEST_F(TinyScene, TwoFourAndEightRanksShearLikeOne)
   }
 }
 
-// The shear's two shortcuts, both on by default: pairs of two glued grains leave the neighbour
-// list (exclude_glued: the force between them acts on nothing), and the walls act on a group of
-// the grains near them renewed every 10 steps (wall_every), not on every mobile grain. Every
-// mobile grain moves exactly as without them, and the contact dump no longer holds glued pairs.
+// The shear's shortcuts, all on by default: pairs of two glued grains leave the neighbour list
+// (exclude_glued: the force between them acts on nothing), the walls act on a group of the
+// grains near them renewed every 10 steps (wall_every), not on every mobile grain, and the
+// velocity profile samples about 100 times per block instead of every 10 steps (profile_nevery).
+// Every mobile grain moves exactly as without them, and the contact dump no longer holds glued
+// pairs.
 TEST_F(TinyScene, ShortcutsMoveNoGrain)
 {
   const fs::path work = scratch_dir("shortcuts");
   auto shear = [&](int shortcuts) {
     return shear_tiny_packing(work / ("shortcuts" + std::to_string(shortcuts)), 2, 0.02,
-                              shortcuts ? "" : "--var exclude_glued=0 --var wall_every=0");
+                              shortcuts ? ""
+                                        : "--var exclude_glued=0 --var wall_every=0 "
+                                          "--var profile_nevery=10");
   };
   const fs::path kept = shear(0), left_out = shear(1);
   {
     std::ifstream in(left_out / "log.0.lammps");
     const std::string log{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
     EXPECT_NE(log.find("dynamic mobile region near_bot"), std::string::npos); // the shortcut ran
+    EXPECT_EQ(log.find("ave/chunk 10 "), std::string::npos); // the profile's sparse samples
+  }
+  {
+    std::ifstream in(kept / "log.0.lammps");
+    const std::string log{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    EXPECT_NE(log.find("ave/chunk 10 "), std::string::npos); // every 10 steps
   }
   std::vector<std::string> dumps;
   for (const auto &e : fs::directory_iterator(kept))
@@ -349,6 +359,30 @@ TEST(SceneDecks, BadKnobsStopBeforeRunning)
     // nothing was created: the checks come before the box
     EXPECT_EQ(run.output.find("Created orthogonal box"), std::string::npos) << name;
     EXPECT_FALSE(fs::exists(run.dir / "packing.restart")) << name;
+  }
+}
+
+// A bad knob of the shear stops it before its first step, and the message names the value.
+TEST(SceneDecks, BadShearKnobStopsTheShear)
+{
+  fs::path packing;
+  for (const auto &e : fs::directory_iterator(fs::path(SPLITBOTTOM_TINY_SCENE_DIR) / "packings"))
+    if (e.path().extension() == ".restart") packing = e.path();
+  ASSERT_FALSE(packing.empty()) << "no packing of the fixture";
+  const std::vector<std::array<std::string, 3>> cases = {
+      {"bad-profile-nevery", "-var profile_nevery -2",
+       "profile_nevery = -2 must be a whole number"},
+      {"long-profile-nevery", "-var profile_nevery 100000000", "exceeds the profile block"},
+      {"bad-wall-every", "-var wall_every -1", "wall_every = -1 must be >= 0"},
+  };
+  for (const auto &[name, knobs, message] : cases) {
+    const auto run = run_lmp(name, "include " + decks + "/in.shear\n", 1,
+                             "LAMMPS_PLUGIN_PATH=" SPLITBOTTOM_PLUGIN_DIR,
+                             "-var deckdir " + decks + " -var packing '" + packing.string() +
+                                 "' -var scale 0.25 -var kc 0 " + knobs);
+    EXPECT_NE(run.exit_code, 0) << name;
+    EXPECT_TRUE(run.contains(message)) << name << ": " << run.output;
+    EXPECT_EQ(run.output.find("Setting up Verlet run"), std::string::npos) << name;
   }
 }
 
