@@ -23,7 +23,6 @@ import bisect
 import math
 
 
-
 class Cell:
     """The paper cell (scale 1) and the ghost shell's width, from a run's parameters.txt."""
 

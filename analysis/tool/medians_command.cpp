@@ -7,9 +7,12 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 namespace sbtool {
 
@@ -20,8 +23,7 @@ CLI::App *add_medians_command(CLI::App &app, MediansArgs &args)
                  "median of its samples and that over the reference label's");
   cmd->add_option("--sample", args.samples,
                   "LABEL=VALUE: one sample (split at the last '='); a label given several times is "
-                  "several rounds of one "
-                  "variant; labels are listed in the order they first appear")
+                  "several rounds of one variant; labels are listed in the order they first appear")
       ->required();
   cmd->add_option("--reference", args.reference,
                   "The label the others are set against (default: the first)");

@@ -57,12 +57,19 @@ class TinyScene : public ::testing::Test {
   }
 };
 
-// A short cohesive shear (kc = 20 N/m) of the fixture's packing with run-scene: the run folder.
-fs::path shear_tiny_packing(const fs::path &out, int np, double angle, const std::string &knobs)
+// The packing the fixture tiny_scene_run made (empty when there is none).
+fs::path fixture_packing()
 {
   fs::path packing;
   for (const auto &e : fs::directory_iterator(fs::path(SPLITBOTTOM_TINY_SCENE_DIR) / "packings"))
     if (e.path().extension() == ".restart") packing = e.path();
+  return packing;
+}
+
+// A short cohesive shear (kc = 20 N/m) of the fixture's packing with run-scene: the run folder.
+fs::path shear_tiny_packing(const fs::path &out, int np, double angle, const std::string &knobs)
+{
+  const fs::path packing = fixture_packing();
   EXPECT_FALSE(packing.empty()) << "no packing of the fixture";
   const std::string a = std::to_string(angle);
   const std::string cmd = "env LMP=" SPLITBOTTOM_LMP " LAMMPS_PLUGIN_PATH=" SPLITBOTTOM_PLUGIN_DIR
@@ -365,9 +372,7 @@ TEST(SceneDecks, BadKnobsStopBeforeRunning)
 // A bad knob of the shear stops it before its first step, and the message names the value.
 TEST(SceneDecks, BadShearKnobStopsTheShear)
 {
-  fs::path packing;
-  for (const auto &e : fs::directory_iterator(fs::path(SPLITBOTTOM_TINY_SCENE_DIR) / "packings"))
-    if (e.path().extension() == ".restart") packing = e.path();
+  const fs::path packing = fixture_packing();
   ASSERT_FALSE(packing.empty()) << "no packing of the fixture";
   const std::vector<std::array<std::string, 3>> cases = {
       {"bad-profile-nevery", "-var profile_nevery -2",
