@@ -1,34 +1,50 @@
 #!/usr/bin/env bash
-# The fill's cost and the packing it makes, two ways side by side, seed by seed: the decks' fill
-# (dt = t_c/25, no drag) against a faster one (dt = t_c/12.5, a settling drag of 50/s).
+# The fill's cost and the packing it makes, recipe by recipe side by side, seed by seed.
 #
-#   bench/fill.sh [--scene tiny] [--seeds "1 2 3"] [--np 1] [--report FILE] [--out DIR]
+#   bench/fill.sh [--scene tiny] [--seeds "1 2 3"] [--np 1] [--ways "before loose"]
+#                 [--report FILE] [--out DIR]
 #
+# Recipes (every knob given, so that a report does not depend on the decks' defaults; settled:
+# v_rms < settle_tol sqrt(g d) after the cut, which waits for cut_tol sqrt(g d)):
+#   before   the decks' fill before this study: dt = t_c/25, the walls on every grain every
+#            step, settle_tol 1e-3, cut_tol 1e-2
+#   walls    as before, the walls on the grains near them (wall_every 10: the same trajectory)
+#   loose25  walls, settle_tol 3e-3 and cut_tol 3e-2
+#   dt12     walls, dt = t_c/12.5 (the shear's validated step)
+#   loose    dt12 with settle_tol 3e-3 and cut_tol 3e-2
+#   drag     dt12 with a settling drag of 50/s
 # Each fill runs in.fill on the scene's cell, in DIR/<scene>/<way>-s<seed>/ (DIR default
-# out/bench-fill); a fill whose packing is there is kept, so a second call only fills gaps. The two
+# out/bench-fill); a fill whose packing is there is kept, so a second call only fills gaps. The
 # ways alternate, so that a busy machine slows them alike. Per packing its statistics
 # (bench/packing-stats.lmp: grains, mobile grains, height 2 z_cm, packing fraction, pair contacts
-# per mobile grain); then the cost of each whole fill (sbtool timing --all-runs).
-# Default report: bench/results/fill-<scene>.txt.
+# per mobile grain); then the cost of each whole fill (sbtool timing --all-runs), against the
+# first way. Default report: bench/results/fill-<scene>.txt.
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 root=$(cd "$here/.." && pwd)
 source "$here/shear-lib.sh"
 need_sbtool
-scene=tiny seeds="1 2 3" np=1 report='' out=$root/out/bench-fill
+scene=tiny seeds="1 2 3" np=1 report='' out=$root/out/bench-fill order=(before loose)
 while [[ $# -gt 0 ]]; do
   case $1 in
     --scene) scene=$2; shift 2 ;; --seeds) seeds=$2; shift 2 ;; --np) np=$2; shift 2 ;;
     --report) report=$2; shift 2 ;; --out) out=$2; shift 2 ;;
+    --ways) read -r -a order <<<"$2"; shift 2 ;;
     *) echo "fill: unknown argument '$1'" >&2; exit 2 ;;
   esac
 done
 report=${report:-$root/bench/results/fill-$scene.txt}
 scale=$(scene_scale "$scene") || exit 2
 mapfile -t mpi < <(mpi_launcher "$np")
-declare -A ways=([decks]="-var fill_dt_frac 25 -var settle_drag 0"
-  [fast]="-var fill_dt_frac 12.5 -var settle_drag 50")
-order=(decks fast)
+declare -A ways=([before]="-var fill_dt_frac 25 -var wall_every 0 -var settle_tol 1e-3 -var cut_tol 1e-2 -var settle_drag 0"
+  [walls]="-var fill_dt_frac 25 -var wall_every 10 -var settle_tol 1e-3 -var cut_tol 1e-2 -var settle_drag 0"
+  [loose25]="-var fill_dt_frac 25 -var wall_every 10 -var settle_tol 3e-3 -var cut_tol 3e-2 -var settle_drag 0"
+  [dt12]="-var fill_dt_frac 12.5 -var wall_every 10 -var settle_tol 1e-3 -var cut_tol 1e-2 -var settle_drag 0"
+  [loose]="-var fill_dt_frac 12.5 -var wall_every 10 -var settle_tol 3e-3 -var cut_tol 3e-2 -var settle_drag 0"
+  [drag]="-var fill_dt_frac 12.5 -var wall_every 10 -var settle_tol 1e-3 -var cut_tol 1e-2 -var settle_drag 50")
+for way in "${order[@]}"; do
+  [[ -n ${ways[$way]+set} ]] || { echo "fill: unknown way '$way' (${!ways[*]})" >&2; exit 2; }
+done
 columns=(Atoms v_nmobile v_height v_phi c_coord)
 deckdir=$root/inputs/split-bottom
 
@@ -54,12 +70,12 @@ for seed in $seeds; do
   done
 done
 {
-  echo "# bench/fill.sh --scene $scene --seeds \"$seeds\" --np $np"
+  echo "# bench/fill.sh --scene $scene --seeds \"$seeds\" --np $np --ways \"${order[*]}\""
   echo "# the packings, one row per fill (bench/packing-stats.lmp)"
   printf '%s' "$rows"
   echo
   echo "# the whole fill (drop, settle, cut, settle), every run of its log added up"
-  "$SBTOOL" timing --all-runs --reference decks "${logs[@]}"
+  "$SBTOOL" timing --all-runs --reference "${order[0]}" "${logs[@]}"
 } >"$report.part" || { rm -f "$report.part"; exit 2; }
 mv "$report.part" "$report"
 cat "$report"

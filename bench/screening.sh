@@ -27,6 +27,10 @@
 #   count                     the paper's mobile grain count, 4 x 34518 scaled by the cell's volume
 #                             (n_mobile = 17259 at scale 1/2; a new fill, from a lattice of 1.6
 #                             times the grains of a packing of height H)
+#   fill-s4711 fill-s1 fill-s2
+#                             packings of seeds 4711, 1 and 2 made by the decks' fill (dt =
+#                             t_c/12.5, settled to 3e-3 sqrt(g d), cut at 3e-2) instead of the
+#                             study's (t_c/25, 1e-3, cut at 1e-2); each paired with ref-s<seed>
 #   base-floor-s4711 base-floor-s1 base-floor-s2
 #                             the reference runs analysed with z and H from the floor
 #                             instead of the top of the glued bottom layer (no new run)
@@ -49,7 +53,7 @@ runs=$root/out/screening
 results=$root/bench/results/screening
 np=2
 only=
-all_variants="ref-s4711 ref-s1 ref-s2 base-floor-s4711 base-floor-s1 base-floor-s2 range-s4711 range-s1 range-s2 spring luding dt25 kp110 kp110-s1 kp110-s2 kp110-kc75-s1 kp110-kc75-s2 rate2 rate1 long sparse-profile count stiff-floor rate0.16"
+all_variants="ref-s4711 ref-s1 ref-s2 base-floor-s4711 base-floor-s1 base-floor-s2 range-s4711 range-s1 range-s2 spring luding dt25 kp110 kp110-s1 kp110-s2 kp110-kc75-s1 kp110-kc75-s2 rate2 rate1 long sparse-profile count stiff-floor fill-s4711 fill-s1 fill-s2 rate0.16"
 while [[ $# -gt 0 ]]; do
   case $1 in
     --runs) runs=${2:?}; shift 2 ;;
@@ -62,8 +66,10 @@ while [[ $# -gt 0 ]]; do
 done
 runs=$(realpath -m "$runs") results=$(realpath -m "$results")
 variants=${only:-$all_variants}
-# the study's runs sample the profile every 10 steps (the decks' default when it was made)
-base=(--scene half --np "$np" --var dt_frac=12.5 --var profile_nevery=10)
+# the study's runs sample the profile every 10 steps, and its packings come from the fill of
+# t_c/25 settled to 1e-3 sqrt(g d) (the decks' defaults when it was made)
+study_fill=(--var fill_dt_frac=25 --var settle_tol=1e-3 --var cut_tol=1e-2)
+base=(--scene half --np "$np" --var dt_frac=12.5 --var profile_nevery=10 "${study_fill[@]}")
 
 # the reference packing (seed 4711), shared by the variants that change only the shear
 ref_packing() { "$root/inputs/run-scene" "${base[@]}" --var seed=4711 --fill-only --out "$runs/ref-s4711"; }
@@ -86,6 +92,7 @@ knobs() {
     stiff-floor) echo "--packing $(ref_packing) --var floor_k=5000" ;;
     base-floor-s*) echo "--var seed=${1#base-floor-s}" ;; # the ref-s* run itself, analysed differently
     range-s*) echo "--var seed=${1#range-s}" ;;
+    fill-s*) echo "--var seed=${1#fill-s} --var fill_dt_frac=12.5 --var settle_tol=3e-3 --var cut_tol=3e-2" ;;
     *) echo "screening: unknown variant '$1' (--list)" >&2; return 2 ;;
   esac
 }
@@ -153,6 +160,7 @@ for d in "$results"/*/; do
     kp110) r=ref-s4711 ;;
     kp110-s*) r=ref-s${v#kp110-s} ;;
     kp110-kc75-s*) r=ref-s${v#kp110-kc75-s} ;; # at about the reference's Bo
+    fill-s*) r=ref-s${v#fill-s} ;; # another fill of the same seed
   esac
   [[ -z $r ]] || paired+=(--paired "$v=$r")
 done

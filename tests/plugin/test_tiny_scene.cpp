@@ -17,6 +17,7 @@
 #include <cmath>
 #include <fstream>
 #include <iostream>
+#include <iterator>
 #include <map>
 #include <regex>
 
@@ -357,6 +358,9 @@ TEST(SceneDecks, BadKnobsStopBeforeRunning)
       {"bad-count", "-var n_mobile -3", "n_mobile = -3 must be a whole number >= 0"},
       {"bad-drag", "-var settle_drag -1", "settle_drag = -1 must be >= 0"},
       {"bad-fill-dt", "-var fill_dt_frac 0.5", "fill_dt_frac = 0.5 must be > 1"},
+      {"bad-settle-tol", "-var settle_tol 0", "settle_tol = 0 must be > 0"},
+      {"bad-cut-tol", "-var cut_tol 1e-4", "cut_tol = 1e-4 must be >= settle_tol"},
+      {"bad-fill-walls", "-var wall_every 2.5", "wall_every = 2.5 must be a whole number >= 0"},
       {"bad-depth", "-var H0 0.05", "deep_ok 1"},
   };
   for (const auto &[name, knobs, message] : cases) {
@@ -369,6 +373,33 @@ TEST(SceneDecks, BadKnobsStopBeforeRunning)
   }
 }
 
+// The fill's walls act on the grains near them (walls.lmp, wall_every), through the drop at up
+// to a metre per second as well as the settling: a short fill of the tiny cell (the drop, then
+// 0.01 s of each settling) writes the same packing, byte for byte, as with the walls on every
+// grain at every step.
+TEST(SceneDecks, FillWallsOnNearGrainsMakeTheSamePacking)
+{
+  auto fill = [&](const std::string &name, int wall_every) {
+    return run_lmp(name, "include " + decks + "/in.fill\n", 1,
+                   "LAMMPS_PLUGIN_PATH=" SPLITBOTTOM_PLUGIN_DIR,
+                   "-var deckdir " + decks + " -var scale 0.25 -var seed 3 -var settle_max 0.01" +
+                       " -var packing p.restart -var wall_every " + std::to_string(wall_every));
+  };
+  const auto all = fill("fill-walls-all", 0);
+  const auto near = fill("fill-walls-near", 10);
+  ASSERT_EQ(all.exit_code, 0) << all.output;
+  ASSERT_EQ(near.exit_code, 0) << near.output;
+  auto bytes = [](const fs::path &file) {
+    std::ifstream in(file, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  const std::string a = bytes(all.dir / "p.restart"), b = bytes(near.dir / "p.restart");
+  ASSERT_GT(a.size(), 100000u) << "no packing written";
+  EXPECT_TRUE(a == b) << "the packings differ";
+  // the drop did happen: the grains were still moving when the short settling ended
+  EXPECT_TRUE(near.contains("not settled after 0.01 s")) << near.output;
+}
+
 // A bad knob of the shear stops it before its first step, and the message names the value.
 TEST(SceneDecks, BadShearKnobStopsTheShear)
 {
@@ -378,7 +409,7 @@ TEST(SceneDecks, BadShearKnobStopsTheShear)
       {"bad-profile-nevery", "-var profile_nevery -2",
        "profile_nevery = -2 must be a whole number"},
       {"long-profile-nevery", "-var profile_nevery 100000000", "exceeds the profile block"},
-      {"bad-wall-every", "-var wall_every -1", "wall_every = -1 must be >= 0"},
+      {"bad-wall-every", "-var wall_every -1", "wall_every = -1 must be a whole number >= 0"},
   };
   for (const auto &[name, knobs, message] : cases) {
     const auto run = run_lmp(name, "include " + decks + "/in.shear\n", 1,
