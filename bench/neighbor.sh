@@ -1,0 +1,76 @@
+#!/usr/bin/env bash
+# The shear's neighbour skin: how often the lists are rebuilt against how long they are.
+#
+#   bench/neighbor.sh [--scene half] [--kc 0] [--angle 0.005] [--rounds 2] [--np 2]
+#                     [--skins "0.3 0.6 1.0"] [--packings DIR | --packing FILE]
+#                     [--resume RUN/shear.<step>.restart]
+#
+# Shears the scene's packing (made by inputs/run-scene in DIR/packings, default out/campaign, so
+# that it is the sweep's) by `angle` rad with each skin (in.shear's `skin`, in units of the
+# smallest radius), interleaved over rounds so that a busy machine slows them alike, and prints
+# `sbtool timing --breakdown` against the first skin plus each run's list builds and neighbours
+# per atom into bench/results/neighbor-<scene>-np<np>.txt. --resume continues a run from one of
+# its restart files instead, for `angle` rad more: a cell in steady shear, whose lists are
+# rebuilt far more often than those of a packing at rest; the run's parameters.txt, beside the
+# file, gives the angle per step. The skin changes no force, only the order of the sums, so the
+# trajectories part at round-off only.
+set -euo pipefail
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
+root=$(cd "$here/.." && pwd)
+source "$here/shear-lib.sh"
+need_sbtool
+scene=half kc=0 angle=0.005 rounds=2 np=2 skins="0.3 0.6 1.0" packings=$root/out/campaign
+packing="" resume=""
+while [[ $# -gt 0 ]]; do
+  case $1 in
+    --scene) scene=$2; shift 2 ;; --kc) kc=$2; shift 2 ;; --angle) angle=$2; shift 2 ;;
+    --rounds) rounds=$2; shift 2 ;; --np) np=$2; shift 2 ;; --skins) skins=$2; shift 2 ;;
+    --packings) packings=$2; shift 2 ;; --packing) packing=$2; shift 2 ;;
+    --resume) resume=$2; shift 2 ;;
+    *) echo "neighbor: unknown argument '$1'" >&2; exit 2 ;;
+  esac
+done
+for s in $skins; do
+  [[ $s =~ ^[0-9]*\.?[0-9]+$ ]] || { echo "neighbor: skin '$s' is not a positive number" >&2; exit 2; }
+done
+scale=$(scene_scale "$scene") || exit 2
+[[ -n $packing ]] || packing=$("$root/inputs/run-scene" --scene "$scene" --out "$packings" --fill-only)
+[[ -f $packing ]] || { echo "neighbor: no packing '$packing'" >&2; exit 2; }
+end=$angle from=()
+if [[ -n $resume ]]; then
+  params=$(dirname "$resume")/parameters.txt
+  step=$(basename "$resume" | sed -n 's/^shear\.\([0-9]*\)\.restart$/\1/p')
+  [[ -f $resume && -f $params && -n $step ]] ||
+    { echo "neighbor: --resume '$resume' is not a run's shear.<step>.restart beside its parameters.txt" >&2; exit 2; }
+  # the run's angle per step, and the angle at which this one ends
+  per_step=$(awk -F= '$1=="drive.angle_rad"{a=$2} $1=="drive.steps"{n=$2} END{printf "%.17g", a/n}' "$params")
+  end=$(awk -v s="$step" -v p="$per_step" -v a="$angle" 'BEGIN{printf "%.17g", s*p+a}')
+  from=(-var resuming 1 -var resume "$resume")
+fi
+work=$root/out/neighbor
+mkdir -p "$work"
+logs=()
+for round in $(seq 1 "$rounds"); do
+  for s in $skins; do
+    dir=$work/$scene-np$np-skin$s-$round
+    short_shear "$dir" "$np" "$scale" "$packing" "$kc" "$end" ${from[@]+"${from[@]}"} -var skin "$s" ||
+      { tail -n 5 "$dir/screen.txt" >&2; echo "neighbor: the run with skin $s failed" >&2; exit 1; }
+    logs+=(--log "skin$s=$dir/screen.txt")
+  done
+done
+first=${skins%% *}
+report=$root/bench/results/neighbor-$scene-np$np.txt
+{
+  echo "# bench/neighbor.sh --scene $scene --kc $kc --angle $angle --rounds $rounds --np $np --skins \"$skins\"${resume:+ --resume <run>/$(basename "$resume")} (packing $(basename "$packing"))"
+  echo "# $(grep -m1 '^GRAINS' "$work/$scene-np$np-skin$first-1/screen.txt")"
+  echo "# skin in units of the smallest radius (in.shear's default: 0.3)"
+  "$SBTOOL" timing --reference "skin$first" --breakdown "${logs[@]}"
+  echo
+  echo "# round 1: list builds, dangerous builds, neighbours per atom"
+  for s in $skins; do
+    f=$work/$scene-np$np-skin$s-1/screen.txt
+    printf 'skin%-6s builds %6s  dangerous %4s  neighbours/atom %s\n' "$s" \
+      "$(sed -n 's/^Neighbor list builds = //p' "$f")" "$(sed -n 's/^Dangerous builds = //p' "$f")" \
+      "$(sed -n 's/^Ave neighs\/atom = //p' "$f")"
+  done
+} | tee "$report"
