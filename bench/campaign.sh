@@ -3,13 +3,15 @@
 #
 #   bench/campaign.sh [--scene half] [--kc "0 5 10 25 33 50 75 100 200"] [--np 2]
 #                     [--runs DIR] [--results DIR] [--zmin 0.1] [--zmax 0.9] [--var NAME=VALUE ...]
-#                     [--reanalyse]
+#                     [--reanalyse] [--packing FILE]
 #
 # Resumable: a run whose folder DIR/<scene>/kc<kc>/ is complete is not run again (inputs/run-scene
 # moves a run there only when it ended well, and continues an interrupted run from its last
 # restart file); a run's analysis is redone only when the run is newer than it, or for every run
 # with --reanalyse (after a change to the analysis). A failed run is reported and the sweep goes
-# on with the next kc. All kc share one packing.
+# on with the next kc. All kc share one packing: the scene's own (made by the first run if missing),
+# or FILE with --packing, which pins it, so that a later change to the fill's decks (which renames
+# the scene's packing) neither refills nor orphans the unfinished runs of the sweep.
 #
 # Per run, into RESULTS/kc<kc>/ (small files, meant to be committed): what bench/analyse-run.sh
 # writes (the run's scene.env, the fields, the fits, the Bond numbers, force statistics, a plot)
@@ -30,6 +32,7 @@ zmax=0.9
 skip_angle=0.1
 vars=()
 reanalyse=
+packing=()
 die() { echo "campaign: $*" >&2; exit 2; }
 args=("$@")
 while [[ $# -gt 0 ]]; do
@@ -43,7 +46,8 @@ while [[ $# -gt 0 ]]; do
     --zmax) zmax=${2:?}; shift 2 ;;
     --var) vars+=(--var "${2:?}"); shift 2 ;;
     --reanalyse) reanalyse=1; shift ;;
-    -h|--help) sed -n '2,20p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    --packing) [[ -f ${2:-} ]] || die "--packing '${2:-}': no such file"; packing=(--packing "$2"); shift 2 ;;
+    -h|--help) sed -n '2,/^[^#]/p' "$0" | sed '$d' | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) die "unknown argument '$1' (see --help)" ;;
   esac
 done
@@ -66,7 +70,7 @@ for kc in $kcs; do
     echo "campaign: kc = $kc: run done ($run)" >&2
   else
     rc=0
-    "$ROOT/inputs/run-scene" --scene "$scene" --kc "$kc" --np "$np" --out "$runs" "${vars[@]}" \
+    "$ROOT/inputs/run-scene" --scene "$scene" --kc "$kc" --np "$np" --out "$runs" "${vars[@]}" "${packing[@]}" \
       >/dev/null || rc=$?
     if [[ $rc -eq 3 ]]; then
       failed+=("kc=$kc: unfinished (segment_angle); run the same command to continue")
