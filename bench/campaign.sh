@@ -14,7 +14,9 @@
 # the scene's packing) neither refills nor orphans the unfinished runs of the sweep.
 #
 # Per run, into RESULTS/kc<kc>/ (small files, meant to be committed): what bench/analyse-run.sh
-# writes (the run's scene.env, the fields, the fits, the Bond numbers, force statistics, a plot)
+# writes (the run's scene.env, the fields, the fits, the Bond numbers, force statistics, a plot),
+# and windows.txt/csv (sbtool windows: Rc and W at the top, beta, gamma and <delta>/delta* per
+# 0.1 rad, the approach to the steady state)
 # and for the sweep: RESULTS/table.md, table.csv, sweep.png, forces.png (sbtool table), command.txt
 # (this command).
 # Defaults: --runs out/campaign (large dumps, not committed), --results bench/results/campaign-<scene>.
@@ -95,6 +97,9 @@ for kc in $kcs; do
     1) failed+=("kc=$kc: a fit failed (see $dest/fit.txt)") ;;
     *) failed+=("kc=$kc: analysis failed") ;;
   esac
+  # the approach to the steady state, per 0.1 rad, to judge the averaging window by
+  [[ ! -d $dest ]] || "$sbtool" windows --run "$run" --csv "$dest/windows.csv" >"$dest/windows.txt" 2>&1 ||
+    failed+=("kc=$kc: sbtool windows failed (see $dest/windows.txt)")
 done
 
 folders=()
