@@ -355,10 +355,16 @@ void PairGranularPlugin::compute_fast(int eflag, int vflag)
       const double damp = c.xt * damp_prefactor;
       const double Fscrit = Fncrit * c.mu;
       if (!c.tangential_history) {
-        // tangential force: linear_nohistory, viscous up to the Coulomb limit
-        const double vrel = len3(vtr);
-        const double Ft = vrel != 0.0 ? MIN(Fscrit, damp * vrel) / vrel : 0.0;
-        scale3(-Ft, vtr, fs);
+        // tangential force: linear_nohistory, viscous up to the Coulomb limit. A contact below
+        // the limit (nearly all of them) needs neither |v_t| nor the division by it: the force is
+        // -damp v_t, which the generic path's MIN(Fscrit, damp |v_t|) / |v_t| gives to an ulp
+        const double vrel2 = lensq3(vtr);
+        if (damp * damp * vrel2 <= Fscrit * Fscrit) {
+          scale3(-damp, vtr, fs);
+        } else {
+          const double vrel = sqrt(vrel2);
+          scale3(-Fscrit / vrel, vtr, fs);
+        }
       } else {
         // tangential force: linear_history
         double *ht = &history[c.tangential_index];
