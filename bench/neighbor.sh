@@ -38,13 +38,8 @@ scale=$(scene_scale "$scene") || exit 2
 [[ -f $packing ]] || { echo "neighbor: no packing '$packing'" >&2; exit 2; }
 end=$angle from=()
 if [[ -n $resume ]]; then
-  params=$(dirname "$resume")/parameters.txt
-  step=$(basename "$resume" | sed -n 's/^shear\.\([0-9]*\)\.restart$/\1/p')
-  [[ -f $resume && -f $params && -n $step ]] ||
+  end=$(resume_end "$resume" "$angle") ||
     { echo "neighbor: --resume '$resume' is not a run's shear.<step>.restart beside its parameters.txt" >&2; exit 2; }
-  # the run's angle per step, and the angle at which this one ends
-  per_step=$(awk -F= '$1=="drive.angle_rad"{a=$2} $1=="drive.steps"{n=$2} END{printf "%.17g", a/n}' "$params")
-  end=$(awk -v s="$step" -v p="$per_step" -v a="$angle" 'BEGIN{printf "%.17g", s*p+a}')
   from=(-var resuming 1 -var resume "$resume")
 fi
 work=$root/out/neighbor

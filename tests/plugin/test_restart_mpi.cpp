@@ -261,18 +261,17 @@ TEST_F(History, ViscousTangentialFastKernelMatchesTheGenericPath)
   // linear_nohistory: a viscous tangential force capped at the Coulomb limit; mu |f_n| and
   // mu |f_n + kc delta| (luding/fn and luding) both, with mu = 0.3 (few contacts slide) and the
   // paper's 0.01 (many do), so that the kernel's two branches, below the limit and on it, are
-  // both compared
-  // normal and tangential force of every contact, to count the branches
+  // both compared. The normal and tangential force of every contact count the branches.
+  const std::string viscous_paper_mu = "linear_nohistory 0.25 0.01";
   const std::string forces = "compute nt all pair/local fx fy fz p1 p2 p3\n"
                              "dump nt all local 200 tangential.dump c_nt[*]\n"
                              "dump_modify nt format float %.17g\n";
   for (const std::string model : {"luding", "luding/fn"}) {
-    for (const double mu : {0.3, 0.01}) {
-      std::string plastic =
-          plastic_coeffs(mu == 0.3 ? viscous : std::string("linear_nohistory 0.25 0.01"));
+    for (const std::string &tangential : {viscous, viscous_paper_mu}) {
+      const bool paper_mu = tangential == viscous_paper_mu;
+      std::string plastic = plastic_coeffs(tangential);
       plastic.replace(plastic.find("luding"), 6, model);
-      const std::string tag =
-          std::string(model == "luding" ? "" : "-fn") + (mu == 0.3 ? "" : "-mu");
+      const std::string tag = std::string(model == "luding" ? "" : "-fn") + (paper_mu ? "-mu" : "");
       auto fast = continued("fast-viscous" + tag, 1, "on", "", 200, plastic + forces, viscous);
       auto generic = continued("generic-viscous" + tag, 1, "on", "", 200,
                                plastic + forces + "pair_style granular fast no\n", viscous);
@@ -280,8 +279,9 @@ TEST_F(History, ViscousTangentialFastKernelMatchesTheGenericPath)
           << fast.output;
       EXPECT_FALSE(generic.contains("specialised")) << generic.output;
       expect_fast_kernel_matches_generic_path(fast, generic);
-      if (model == "luding/fn" && mu == 0.01) {
-        // the limit is mu |f_n| here, damping included in f_n as in the kernel
+      if (model == "luding/fn" && paper_mu) {
+        // the limit is mu |f_n| here (mu = 0.01), damping included in f_n as in the kernel
+        const double mu = 0.01;
         int sliding = 0, sticking = 0;
         for (const auto &c : last_dump_frame(generic.dir / "tangential.dump")) {
           const double fn = std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]);
