@@ -3,7 +3,7 @@
 #
 #   bench/campaign.sh [--scene half] [--kc "0 5 10 25 33 50 75 100 200"] [--np 2]
 #                     [--runs DIR] [--results DIR] [--zmin 0.1] [--zmax 0.9] [--var NAME=VALUE ...]
-#                     [--reanalyse] [--packing FILE]
+#                     [--reanalyse] [--packing FILE] [--extend RUNS] [--skip-angle 0.1]
 #
 # Resumable: a run whose folder DIR/<scene>/kc<kc>/ is complete is not run again (inputs/run-scene
 # moves a run there only when it ended well, and continues an interrupted run from its last
@@ -12,6 +12,9 @@
 # on with the next kc. All kc share one packing: the scene's own (made by the first run if missing),
 # or FILE with --packing, which pins it, so that a later change to the fill's decks (which renames
 # the scene's packing) neither refills nor orphans the unfinished runs of the sweep.
+# --extend RUNS continues the finished runs of another sweep (RUNS/<scene>/kc<kc>/, e.g. of 0.5 rad)
+# to a larger --var angle, into DIR (inputs/run-scene --extend; a kc without one there starts anew).
+# --skip-angle: the rotation (rad) left out of the averages, from the runs' windows.txt.
 #
 # Per run, into RESULTS/kc<kc>/ (small files, meant to be committed): what bench/analyse-run.sh
 # writes (the run's scene.env, the fields, the fits, the Bond numbers, force statistics, a plot),
@@ -35,6 +38,7 @@ skip_angle=0.1
 vars=()
 reanalyse=
 packing=()
+extend=
 die() { echo "campaign: $*" >&2; exit 2; }
 args=("$@")
 while [[ $# -gt 0 ]]; do
@@ -48,6 +52,8 @@ while [[ $# -gt 0 ]]; do
     --zmax) zmax=${2:?}; shift 2 ;;
     --var) vars+=(--var "${2:?}"); shift 2 ;;
     --reanalyse) reanalyse=1; shift ;;
+    --extend) [[ -d ${2:-} ]] || die "--extend '${2:-}': no such folder"; extend=$(cd "$2" && pwd); shift 2 ;;
+    --skip-angle) skip_angle=${2:?}; shift 2 ;;
     --packing) [[ -f ${2:-} ]] || die "--packing '${2:-}': no such file"; packing=(--packing "$2"); shift 2 ;;
     -h|--help) sed -n '2,/^[^#]/p' "$0" | sed '$d' | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) die "unknown argument '$1' (see --help)" ;;
@@ -57,6 +63,7 @@ results=${results:-$ROOT/bench/results/campaign-$scene}
 for kc in $kcs; do
   [[ $kc =~ ^[0-9]*\.?[0-9]+$ ]] || die "kc = '$kc' is not a non-negative number"
 done
+[[ $skip_angle =~ ^[0-9]*\.?[0-9]+$ ]] || die "--skip-angle '$skip_angle' is not a non-negative number (rad)"
 mkdir -p "$runs" "$results"
 runs=$(cd "$runs" && pwd)
 results=$(cd "$results" && pwd)
@@ -72,8 +79,10 @@ for kc in $kcs; do
     echo "campaign: kc = $kc: run done ($run)" >&2
   else
     rc=0
+    from=()
+    [[ -z $extend || ! -f $extend/$scene/kc$kc/scene.env ]] || from=(--extend "$extend/$scene/kc$kc")
     "$ROOT/inputs/run-scene" --scene "$scene" --kc "$kc" --np "$np" --out "$runs" "${vars[@]}" "${packing[@]}" \
-      >/dev/null || rc=$?
+      "${from[@]}" >/dev/null || rc=$?
     if [[ $rc -eq 3 ]]; then
       failed+=("kc=$kc: unfinished (segment_angle); run the same command to continue")
       continue

@@ -2,9 +2,10 @@
 # An interrupted shear continues from its last restart file: run the tiny scene in two segments
 # (--var segment_angle) and compare with the same run in one go, with a newer restart file cut
 # short (a run killed while writing it) in the way. And a bad knob stops run-scene before
-# anything runs, and --packing shears a given packing without filling again.
+# anything runs, --packing shears a given packing without filling again, and --extend continues a
+# finished run to a larger angle as if it had been run in one go.
 #
-#   resume-tiny-scene.sh <inputs/run-scene> <folder with packings/ of the tiny scene> <work folder>
+#   SBTOOL=... resume-tiny-scene.sh <inputs/run-scene> <folder with packings/ of the tiny scene> <work folder>
 set -euo pipefail
 run_scene=$1 packings=$2/packings work=$3
 rm -rf "$work"
@@ -97,3 +98,49 @@ last=$(ls "$a" | sed -n 's/^particles\.\([0-9]*\)\.dump$/\1/p' | sort -n | tail 
 n() { sed -n '4p' "$1/particles.$last.dump"; }
 [[ $(n "$a") -eq $(n "$b") ]] || fail "atom counts differ at step $last"
 echo "resumed at step $step; $(blocks "$b" | wc -l) profile blocks as in one go; $(n "$b") grains"
+
+# --extend continues a finished run to a larger angle. A changed knob or an angle not beyond the
+# run's is refused before anything is written. The extension has the profile blocks and snapshots
+# of a run made in one go to that angle, the rotating wall where that run has it, and leaves the
+# run it extends as it was.
+sums() { (cd "$1" && find . -type f -exec md5sum {} + | sort); }
+before=$(sums "$a")
+status=0
+"$run_scene" "${knobs[@]}" --var angle=0.075 --var mu=0.02 --extend "$a" --out "$work/extbad" \
+  >"$work/extbad.txt" 2>&1 || status=$?
+[[ $status -eq 2 ]] && grep -q '^> mu=0.02$' "$work/extbad.txt" ||
+  fail "--extend with mu = 0.02: exit $status, $(cat "$work/extbad.txt")"
+status=0
+"$run_scene" "${knobs[@]}" --extend "$a" --out "$work/extbad" >"$work/extbad.txt" 2>&1 || status=$?
+[[ $status -eq 2 ]] && grep -q 'angle = 0.05 rad is not beyond its 0.05 rad' "$work/extbad.txt" ||
+  fail "--extend to the same angle: exit $status, $(cat "$work/extbad.txt")"
+[[ ! -e $work/extbad ]] || fail "a refused --extend wrote something"
+"$run_scene" "${knobs[@]}" --var angle=0.075 --extend "$a" --out "$work/ext" >"$work/ext.txt" 2>&1 ||
+  { cat "$work/ext.txt"; fail "--extend"; }
+mkdir -p "$work/long" && cp -r "$packings" "$work/long/"
+"$run_scene" "${knobs[@]}" --var angle=0.075 --out "$work/long" >"$work/long.txt" 2>&1 ||
+  { cat "$work/long.txt"; fail "the run in one go to 0.075 rad"; }
+c=$work/ext/tiny/kc10 d=$work/long/tiny/kc10
+from=$(sed -n 's/^drive\.steps=//p' "$a/parameters.txt")
+grep -q "extending $a (0.05 rad, step $from) to 0.075 rad" "$work/ext.txt" && [[ -f $c/log.$from.lammps ]] ||
+  fail "the extension did not continue from step $from: $(cat "$work/ext.txt")"
+[[ $(sums "$a") == "$before" ]] || fail "--extend changed the run it extends"
+grep -qx 'angle=0.075' "$c/scene.env" && grep -qx 'shear_segments=2' "$c/scene.env" ||
+  fail "scene.env of the extension: $(cat "$c/scene.env")"
+[[ $(blocks "$c") == "$(blocks "$d")" ]] || fail "profile blocks differ: $(blocks "$c" | xargs) vs $(blocks "$d" | xargs)"
+snaps() { ls "$1" | sed -n 's/^particles\.\([0-9]*\)\.dump$/\1/p' | sort -n | xargs; }
+[[ $(snaps "$c") == "$(snaps "$d")" ]] || fail "snapshots differ: $(snaps "$c") vs $(snaps "$d")"
+last=$(snaps "$d" | awk '{ print $NF }')
+[[ $(n "$c") -eq $(n "$d") ]] || fail "atom counts differ at step $last"
+# the wall is driven by time alone: the extension's is where the run in one go has it
+walls() { awk 'NR > 9 && $2 == 3 { print $1, $5, $6, $7 }' "$1/particles.$last.dump"; }
+shift_m=$(paste <(walls "$c") <(walls "$d") | awk '$1 != $5 { print "ids"; exit }
+  { for (i = 2; i <= 4; i++) { e = $i - $(i + 4); if (e < 0) e = -e; if (e > m) m = e } } END { print m + 0 }')
+awk -v m="$shift_m" 'BEGIN { exit !(m < 1e-9) }' || fail "the rotating wall differs by $shift_m m at step $last"
+[[ $(walls "$c" | wc -l) -gt 100 ]] || fail "too few rotating grains in the snapshot"
+# the analysis reads the extension as one run of 0.075 rad
+"${SBTOOL:?}" windows --run "$c" --every 0.025 >"$work/ext-windows.txt" 2>&1 ||
+  { cat "$work/ext-windows.txt"; fail "sbtool windows on the extension"; }
+[[ $(awk 'NR > 2 { n++; to = $2 } END { print n, to }' "$work/ext-windows.txt") == "3 0.075" ]] ||
+  fail "sbtool windows: not three windows up to 0.075 rad: $(cat "$work/ext-windows.txt")"
+echo "extended to 0.075 rad: $(blocks "$c" | wc -l) profile blocks, snapshots at $(snaps "$c"), wall as in one go"

@@ -48,10 +48,11 @@ if(SPLITBOTTOM_BUILD_ANALYSIS)
       ${TINY_SCENE_DIR})
   set_tests_properties(tiny_scene_run PROPERTIES FIXTURES_SETUP tiny_scene LABELS plugin
     TIMEOUT 900)
-  # an interrupted shear continues from its restart file (two segments against one go)
+  # an interrupted shear continues from its restart file (two segments against one go), and a
+  # finished one is extended (against one go to the longer angle)
   add_test(NAME tiny_scene_resume
     COMMAND ${CMAKE_COMMAND} -E env SPLITBOTTOM_BUILD_DIR=${PROJECT_BINARY_DIR}
-      LMP=${LAMMPS_EXECUTABLE} LAMMPS_PLUGIN_PATH=$<TARGET_FILE_DIR:ludingplugin>
+      LMP=${LAMMPS_EXECUTABLE} SBTOOL=$<TARGET_FILE:sbtool> LAMMPS_PLUGIN_PATH=$<TARGET_FILE_DIR:ludingplugin>
       ${PROJECT_SOURCE_DIR}/tests/inputs/resume-tiny-scene.sh ${PROJECT_SOURCE_DIR}/inputs/run-scene
       ${TINY_SCENE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/tiny-resume)
   set_tests_properties(tiny_scene_resume PROPERTIES FIXTURES_REQUIRED tiny_scene LABELS plugin
