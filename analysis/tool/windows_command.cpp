@@ -14,6 +14,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -82,8 +83,12 @@ int run_windows(const WindowsArgs &args)
   const auto steps = steps_with_both_dumps(snapshots);
   const double rot = info.rotation_rate_rad_per_s, dt = info.timestep_s;
 
+  // an unfinished run (its partial folder) has windows as far as its last profile block
+  double angle_rad = info.angle_rad;
+  if (!file.blocks.empty())
+    angle_rad = std::min(angle_rad, static_cast<double>(file.blocks.back().timestep) * rot * dt);
   std::vector<Window> windows;
-  const auto n = static_cast<std::size_t>(std::floor(info.angle_rad / args.every_rad + kSlack));
+  const auto n = static_cast<std::size_t>(std::floor(angle_rad / args.every_rad + kSlack));
   for (std::size_t k = 0; k < n; ++k) {
     Window w;
     w.from_rad = static_cast<double>(k) * args.every_rad;

@@ -72,6 +72,12 @@ status=0
 [[ ! -e $work/two/tiny/kc10 ]] || fail "an unfinished run was moved into place"
 partial=$(ls -d "$work"/two/tiny/.kc10-*.partial)
 ls "$partial"/shear.*.restart >/dev/null || fail "no restart file in $partial"
+# an unfinished run is analysed as far as it got
+grep -qx 'shear_finished=0' "$partial/scene.env" || fail "no scene.env with shear_finished=0 in $partial"
+"${SBTOOL:?}" windows --run "$partial" --every 0.025 >"$work/two-windows.txt" 2>&1 ||
+  { cat "$work/two-windows.txt"; fail "sbtool windows on the unfinished run"; }
+[[ $(awk 'NR > 2 { n++; to = $2 } END { print n, to }' "$work/two-windows.txt") == "1 0.025" ]] ||
+  fail "sbtool windows on the unfinished run: not one window up to 0.025 rad: $(cat "$work/two-windows.txt")"
 good=$(ls "$partial" | sed -n 's/^shear\.\([0-9]*\)\.restart$/\1/p' | sort -n | tail -n 1)
 head -c 20000 "$partial/shear.$good.restart" >"$partial/shear.$((good * 2)).restart"
 "$run_scene" "${knobs[@]}" --var segment_angle=0.025 --out "$work/two" >"$work/two-2.txt" 2>&1 ||
@@ -80,7 +86,8 @@ grep -q "continuing the tiny run with kc = 10 from step $good " "$work/two-2.txt
   fail "did not continue from step $good: $(grep continuing "$work/two-2.txt")"
 grep -q "shear.$((good * 2)).restart cannot be read" "$work/two-2.txt" || fail "the cut restart file was not reported"
 a=$work/one/tiny/kc10 b=$work/two/tiny/kc10
-grep -qx 'shear_segments=2' "$b/scene.env" || fail "scene.env does not count two segments"
+grep -qx 'shear_segments=2' "$b/scene.env" && grep -qx 'shear_finished=1' "$b/scene.env" ||
+  fail "scene.env does not count two finished segments: $(cat "$b/scene.env")"
 [[ ! -e $partial ]] || fail "the partial folder was left behind"
 ls "$b"/shear.*.restart >/dev/null 2>&1 && fail "intermediate restart files were left behind"
 
