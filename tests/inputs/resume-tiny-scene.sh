@@ -80,14 +80,18 @@ grep -qx 'shear_finished=0' "$partial/scene.env" || fail "no scene.env with shea
   fail "sbtool windows on the unfinished run: not one window up to 0.025 rad: $(cat "$work/two-windows.txt")"
 good=$(ls "$partial" | sed -n 's/^shear\.\([0-9]*\)\.restart$/\1/p' | sort -n | tail -n 1)
 head -c 20000 "$partial/shear.$good.restart" >"$partial/shear.$((good * 2)).restart"
+# and a segment was killed after it: it started 7 s before the restart file that is resumed from
+echo "$(($(stat -c %Y "$partial/shear.$good.restart") - 7))" >"$partial/segment.start"
 "$run_scene" "${knobs[@]}" --var segment_angle=0.025 --out "$work/two" >"$work/two-2.txt" 2>&1 ||
   { cat "$work/two-2.txt"; fail "second segment"; }
 grep -q "continuing the tiny run with kc = 10 from step $good " "$work/two-2.txt" ||
   fail "did not continue from step $good: $(grep continuing "$work/two-2.txt")"
 grep -q "shear.$((good * 2)).restart cannot be read" "$work/two-2.txt" || fail "the cut restart file was not reported"
 a=$work/one/tiny/kc10 b=$work/two/tiny/kc10
-grep -qx 'shear_segments=2' "$b/scene.env" && grep -qx 'shear_finished=1' "$b/scene.env" ||
-  fail "scene.env does not count two finished segments: $(cat "$b/scene.env")"
+grep -qx 'shear_segments=3' "$b/scene.env" && grep -qx 'shear_finished=1' "$b/scene.env" ||
+  fail "scene.env does not count three segments (one killed), finished: $(cat "$b/scene.env")"
+grep -qx '7 interrupted' "$b/segments.txt" || fail "the killed segment's 7 s are not counted: $(cat "$b/segments.txt")"
+[[ ! -e $b/segment.start ]] || fail "segment.start was left behind"
 [[ ! -e $partial ]] || fail "the partial folder was left behind"
 ls "$b"/shear.*.restart >/dev/null 2>&1 && fail "intermediate restart files were left behind"
 
