@@ -97,6 +97,7 @@ add_executable(sbtool
   tool/table_command.cpp
   tool/timing_command.cpp
   tool/windows_command.cpp
+  tool/windows_plot_command.cpp
 )
 target_link_libraries(sbtool PRIVATE splitbottom_analysis CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")

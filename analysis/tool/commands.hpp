@@ -207,6 +207,15 @@ struct WindowsArgs {
 CLI::App *add_windows_command(CLI::App &app, WindowsArgs &args);
 int run_windows(const WindowsArgs &args);
 
+struct WindowsPlotArgs {
+  std::vector<std::string> inputs; // [LABEL=]windows.csv
+  std::string out;
+  std::string gnuplot = "gnuplot";
+  std::string keep_dir;
+};
+CLI::App *add_windows_plot_command(CLI::App &app, WindowsPlotArgs &args);
+int run_windows_plot(const WindowsPlotArgs &args);
+
 struct CompareArgs {
   std::vector<std::string> references, variants;
   std::vector<std::string> paired; // VARIANT=REFERENCE, folder names

@@ -31,6 +31,7 @@ int main(int argc, char **argv)
   sbtool::ContactsArgs contacts_args;
   sbtool::SnapshotPlotArgs snapshot_args;
   sbtool::WindowsArgs windows_args;
+  sbtool::WindowsPlotArgs windows_plot_args;
   sbtool::CompareArgs compare_args;
   sbtool::AccuracyArgs accuracy_args;
   sbtool::FloorArgs floor_args;
@@ -51,6 +52,7 @@ int main(int argc, char **argv)
   auto *contacts = sbtool::add_contacts_command(app, contacts_args);
   auto *snapshot = sbtool::add_snapshot_command(app, snapshot_args);
   auto *windows = sbtool::add_windows_command(app, windows_args);
+  auto *windows_plot = sbtool::add_windows_plot_command(app, windows_plot_args);
   auto *compare = sbtool::add_compare_command(app, compare_args);
   auto *accuracy = sbtool::add_accuracy_command(app, accuracy_args);
   auto *floor = sbtool::add_floor_command(app, floor_args);
@@ -81,6 +83,7 @@ int main(int argc, char **argv)
     if (*contacts) return sbtool::run_contacts(contacts_args);
     if (*snapshot) return sbtool::run_snapshot(snapshot_args);
     if (*windows) return sbtool::run_windows(windows_args);
+    if (*windows_plot) return sbtool::run_windows_plot(windows_plot_args);
     if (*compare) return sbtool::run_compare(compare_args);
     if (*accuracy) return sbtool::run_accuracy(accuracy_args);
     if (*floor) return sbtool::run_floor(floor_args);

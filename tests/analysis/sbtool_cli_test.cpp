@@ -320,6 +320,56 @@ TEST_F(SbtoolCli, PlotWritesPng)
   }
 }
 
+// windows-plot draws what `sbtool windows --csv` wrote: one data block per run, the window's
+// middle against the values in mm, NaN where a window was not measured
+TEST_F(SbtoolCli, WindowsPlotDrawsTheCsvOfEachRun)
+{
+  if (run("plot --profile /dev/null --out x.png --what omega").output.find("gnuplot not found") !=
+      std::string::npos)
+    GTEST_SKIP() << "gnuplot is not installed";
+  const std::string header = "from_rad,to_rad,H_m,Rc_top_m,W_top_m,beta,gamma,"
+                             "overlap_over_plastic_limit,snapshots,status\n";
+  fs::create_directories(path("kc0"));
+  std::ofstream(path("kc0/windows.csv"))
+      << header << "0,0.1,0.03,0.0761,0.0131,2.62,0.63,0.25,1,\"ok\"\n"
+      << "0.1,0.2,0.03,0.0759,0.0133,2.6,0.61,0.24,1,\"ok\"\n";
+  std::ofstream(path("b.csv")) << header << "0,0.1,0.03,0.0754,0.0134,2.54,0.5,0.37,1,\"ok\"\n"
+                               << "0.1,0.2,0.03,,,,,0.38,1,\"fit failed, at row 3\"\n";
+  const auto keep = path("kept");
+  const auto r =
+      run("windows-plot --in '" + path("kc0/windows.csv") + "' --in 'kc100=" + path("b.csv") +
+          "' --out '" + path("w.png") + "' --keep '" + keep + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(fs::exists(path("w.png")));
+  std::ifstream in(fs::path(keep) / "windows.dat");
+  std::vector<std::vector<std::string>> rows;
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream words(line);
+    rows.emplace_back(std::istream_iterator<std::string>(words),
+                      std::istream_iterator<std::string>());
+  }
+  ASSERT_EQ(rows.size(), 4u);
+  EXPECT_EQ(rows[0], (std::vector<std::string>{"0.05", "76.1", "13.1", "2.62", "0.63", "0.25"}));
+  EXPECT_EQ(rows[3], (std::vector<std::string>{"0.15", "NaN", "NaN", "NaN", "NaN", "0.38"}));
+  std::ifstream script(fs::path(keep) / "plot.gp");
+  const std::string text((std::istreambuf_iterator<char>(script)), {});
+  EXPECT_NE(text.find("titles = 'kc0 kc100'"), std::string::npos) << text;
+
+  // a file that is not such a CSV, and a field that is not a number, are named
+  std::ofstream(path("bad.csv")) << "from,to\n0,0.1\n";
+  auto bad = run("windows-plot --in '" + path("bad.csv") + "' --out '" + path("x.png") + "'");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.output.find("bad.csv:1: not a CSV of `sbtool windows --csv`"), std::string::npos)
+      << bad.output;
+  std::ofstream(path("nan.csv")) << header << "0,0.1,0.03,x7,0.0131,2.62,0.63,0.25,1,ok\n";
+  bad = run("windows-plot --in '" + path("nan.csv") + "' --out '" + path("x.png") + "'");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.output.find("nan.csv:2: field 4 = 'x7' is not a number"), std::string::npos)
+      << bad.output;
+  EXPECT_FALSE(fs::exists(path("x.png")));
+}
+
 TEST_F(SbtoolCli, PlotTakesTheGeometryFromTheFit)
 {
   if (run("plot --profile /dev/null --out x.png --what omega").output.find("gnuplot not found") !=
