@@ -20,8 +20,8 @@
 # writes (the run's scene.env, the fields, the fits, the Bond numbers, force statistics, a plot),
 # and windows.txt/csv (sbtool windows: Rc and W at the top, beta, gamma and <delta>/delta* per
 # 0.1 rad, the approach to the steady state)
-# and for the sweep: RESULTS/table.md, table.csv, sweep.png, forces.png (sbtool table), command.txt
-# (this command).
+# and for the sweep: RESULTS/table.md, table.csv, sweep.png, forces.png (sbtool table),
+# windows.png (sbtool windows-plot: every run's windows), command.txt (this command).
 # Defaults: --runs out/campaign (large dumps, not committed), --results bench/results/campaign-<scene>.
 # Exit status: 0 when every run and fit succeeded, 1 when some failed (see the table), 2 for bad usage.
 BUILD_TARGETS="ludingplugin sbtool"
@@ -117,6 +117,11 @@ for kc in $kcs; do [[ -f $results/kc$kc/fit.json ]] && folders+=("$results/kc$kc
 (cd "$results" && "$sbtool" table --in "${folders[@]#"$results/"}" --markdown table.md \
   --csv table.csv --plot sweep.png --force-plot forces.png --paper "$root/bench/paper/table1.csv" \
   --side-by-side side-by-side.md) || failed+=("table: a fit or a Bond number failed")
+# the approach to the steady state of every run, side by side
+csvs=()
+for kc in $kcs; do [[ ! -s $results/kc$kc/windows.csv ]] || csvs+=(--in "kc$kc/windows.csv"); done
+[[ ${#csvs[@]} -eq 0 ]] || (cd "$results" && "$sbtool" windows-plot "${csvs[@]}" --out windows.png >/dev/null) ||
+  failed+=("windows.png: sbtool windows-plot failed")
 # quoted, so that it runs again as written (--kc "0 200"); notes on how the runs were made belong
 # in RESULTS/notes.txt, which this leaves alone
 {
