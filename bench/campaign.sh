@@ -3,7 +3,7 @@
 #
 #   bench/campaign.sh [--scene half] [--kc "0 5 10 25 33 50 75 100 200"] [--np 2]
 #                     [--runs DIR] [--results DIR] [--zmin 0.1] [--zmax 0.9] [--var NAME=VALUE ...]
-#                     [--reanalyse] [--packing FILE] [--extend RUNS] [--skip-angle 0.1]
+#                     [--reanalyse] [--packing FILE] [--extend RUNS] [--skip-angle 0.1] [--no-run]
 #
 # Resumable: a run whose folder DIR/<scene>/kc<kc>/ is complete is not run again (inputs/run-scene
 # moves a run there only when it ended well, and continues an interrupted run from its last
@@ -15,6 +15,8 @@
 # --extend RUNS continues the finished runs of another sweep (RUNS/<scene>/kc<kc>/, e.g. of 0.5 rad)
 # to a larger --var angle, into DIR (inputs/run-scene --extend; a kc without one there starts anew).
 # --skip-angle: the rotation (rad) left out of the averages, from the runs' windows.txt.
+# A run that is not finished (a segment ended at --var segment_angle, or --no-run: analyse only)
+# is analysed as far as it got, from its partial folder; its scene.env says shear_finished=0.
 #
 # Per run, into RESULTS/kc<kc>/ (small files, meant to be committed): what bench/analyse-run.sh
 # writes (the run's scene.env, the fields, the fits, the Bond numbers, force statistics, a plot),
@@ -37,6 +39,7 @@ zmax=0.9
 skip_angle=0.1
 vars=()
 reanalyse=
+no_run=
 packing=()
 extend=
 die() { echo "campaign: $*" >&2; exit 2; }
@@ -52,6 +55,7 @@ while [[ $# -gt 0 ]]; do
     --zmax) zmax=${2:?}; shift 2 ;;
     --var) vars+=(--var "${2:?}"); shift 2 ;;
     --reanalyse) reanalyse=1; shift ;;
+    --no-run) no_run=1; shift ;;
     --extend) [[ -d ${2:-} ]] || die "--extend '${2:-}': no such folder"; extend=$(cd "$2" && pwd); shift 2 ;;
     --skip-angle) skip_angle=${2:?}; shift 2 ;;
     --packing) [[ -f ${2:-} ]] || die "--packing '${2:-}': no such file"; packing=(--packing "$2"); shift 2 ;;
@@ -75,17 +79,22 @@ sbtool=$SBTOOL
 failed=()
 for kc in $kcs; do
   run=$runs/$scene/kc$kc
+  from=()
+  [[ -z $extend || ! -f $extend/$scene/kc$kc/scene.env ]] || from=(--extend "$extend/$scene/kc$kc")
+  scene_args=(--scene "$scene" --kc "$kc" --np "$np" --out "$runs" "${vars[@]}" "${packing[@]}" "${from[@]}")
   if [[ -f $run/scene.env ]]; then
     echo "campaign: kc = $kc: run done ($run)" >&2
   else
-    rc=0
-    from=()
-    [[ -z $extend || ! -f $extend/$scene/kc$kc/scene.env ]] || from=(--extend "$extend/$scene/kc$kc")
-    "$ROOT/inputs/run-scene" --scene "$scene" --kc "$kc" --np "$np" --out "$runs" "${vars[@]}" "${packing[@]}" \
-      "${from[@]}" >/dev/null || rc=$?
+    rc=3
+    [[ -n $no_run ]] || { rc=0; "$ROOT/inputs/run-scene" "${scene_args[@]}" >/dev/null || rc=$?; }
     if [[ $rc -eq 3 ]]; then
-      failed+=("kc=$kc: unfinished (segment_angle); run the same command to continue")
-      continue
+      # unfinished: analysed as far as it got, if it got anywhere
+      run=$("$ROOT/inputs/run-scene" "${scene_args[@]}" --partial-path)
+      if [[ ! -f $run/scene.env ]]; then
+        failed+=("kc=$kc: not run${no_run:+ (--no-run)}")
+        continue
+      fi
+      failed+=("kc=$kc: unfinished ($run, analysed as far as it got); run the same command (without --no-run) to continue it")
     elif [[ $rc -ne 0 ]]; then
       failed+=("kc=$kc: run failed (running the same command continues it from its last restart)")
       continue
