@@ -116,7 +116,9 @@ for kc in $kcs; do
     *) failed+=("kc=$kc: analysis failed") ;;
   esac
   # the approach to the steady state, per 0.1 rad, to judge the averaging window by
-  [[ ! -d $dest ]] || "$sbtool" windows --run "$run" --csv "$dest/windows.csv" >"$dest/windows.txt" 2>&1 ||
+  # (the run named from the repository, so that the committed table names no machine's path)
+  [[ ! -d $dest ]] || (cd "$ROOT" && "$sbtool" windows --run "$(realpath --relative-to="$ROOT" "$run")" \
+    --csv "$dest/windows.csv") >"$dest/windows.txt" 2>&1 ||
     failed+=("kc=$kc: sbtool windows failed (see $dest/windows.txt)")
 done
 
