@@ -204,6 +204,9 @@ struct WindowsArgs {
   double zmax_over_H = 0.9;
   std::string csv_out;
 };
+// The header line of `windows --csv`, which `windows-plot` reads back.
+inline constexpr const char *kWindowsCsvHeader =
+    "from_rad,to_rad,H_m,Rc_top_m,W_top_m,beta,gamma,overlap_over_plastic_limit,snapshots,status";
 CLI::App *add_windows_command(CLI::App &app, WindowsArgs &args);
 int run_windows(const WindowsArgs &args);
 

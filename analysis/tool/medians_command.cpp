@@ -1,6 +1,7 @@
 // `sbtool medians`: samples of one measure per label (rounds of a benchmark), side by side.
 
 #include "commands.hpp"
+#include "number_text.hpp"
 #include "snapshot_args.hpp"
 
 #include "splitbottom/median.hpp"
@@ -8,7 +9,6 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <cmath>
 #include <map>
 #include <stdexcept>
 #include <string>
@@ -42,17 +42,10 @@ int run_medians(const MediansArgs &args)
     if (eq == std::string::npos || eq == 0)
       throw std::runtime_error(fmt::format("--sample {}: give LABEL=VALUE", spec));
     const std::string label = spec.substr(0, eq), text = spec.substr(eq + 1);
-    std::size_t used = 0;
-    double v = 0.0;
-    try {
-      v = std::stod(text, &used);
-    } catch (const std::exception &) {
-      used = 0;
-    }
-    if (used == 0 || used != text.size() || !std::isfinite(v))
-      throw std::runtime_error(fmt::format("--sample {}: '{}' is not a number", spec, text));
+    const auto v = parse_finite(text);
+    if (!v) throw std::runtime_error(fmt::format("--sample {}: '{}' is not a number", spec, text));
     if (!by_label.count(label)) order.push_back(label);
-    by_label[label].push_back(v);
+    by_label[label].push_back(*v);
   }
   const std::string reference = args.reference.empty() ? order.front() : args.reference;
   if (!by_label.count(reference))

@@ -150,8 +150,7 @@ int run_windows(const WindowsArgs &args)
                value(w.gamma), value(w.overlap_over_limit), w.snapshots, w.status);
   if (!args.csv_out.empty()) {
     auto out = open_output_file(args.csv_out);
-    out << "from_rad,to_rad,H_m,Rc_top_m,W_top_m,beta,gamma,overlap_over_plastic_limit,"
-           "snapshots,status\n";
+    out << kWindowsCsvHeader << "\n";
     auto csv = [](const std::optional<double> &v) {
       return v ? fmt::format("{:.10g}", *v) : std::string();
     };

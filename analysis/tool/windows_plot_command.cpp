@@ -3,10 +3,10 @@
 
 #include "commands.hpp"
 #include "gnuplot.hpp"
+#include "number_text.hpp"
 
 #include <fmt/format.h>
 
-#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <optional>
@@ -18,9 +18,6 @@ namespace fs = std::filesystem;
 
 namespace sbtool {
 namespace {
-
-constexpr const char *kHeader = "from_rad,to_rad,H_m,Rc_top_m,W_top_m,beta,gamma,"
-                                "overlap_over_plastic_limit,snapshots,status";
 
 struct WindowRow {
   double from_rad = 0.0, to_rad = 0.0;
@@ -46,9 +43,9 @@ WindowSeries read_windows_csv(const std::string &spec)
   std::ifstream in(path);
   if (!in) throw std::runtime_error(fmt::format("{}: cannot open", path));
   std::string line;
-  if (!std::getline(in, line) || line != kHeader)
+  if (!std::getline(in, line) || line != kWindowsCsvHeader)
     throw std::runtime_error(fmt::format(
-        "{}:1: not a CSV of `sbtool windows --csv` (its header is '{}')", path, kHeader));
+        "{}:1: not a CSV of `sbtool windows --csv` (its header is '{}')", path, kWindowsCsvHeader));
   for (std::size_t number = 2; std::getline(in, line); ++number) {
     std::vector<std::string> fields;
     std::size_t start = 0;
@@ -63,14 +60,8 @@ WindowSeries read_windows_csv(const std::string &spec)
           fmt::format("{}:{}: {} fields before the status, not 9", path, number, fields.size()));
     auto number_at = [&](std::size_t k) -> std::optional<double> {
       if (fields[k].empty()) return std::nullopt;
-      std::size_t used = 0;
-      double v = 0.0;
-      try {
-        v = std::stod(fields[k], &used);
-      } catch (const std::exception &) {
-        used = 0;
-      }
-      if (used != fields[k].size() || !std::isfinite(v))
+      const auto v = parse_finite(fields[k]);
+      if (!v)
         throw std::runtime_error(
             fmt::format("{}:{}: field {} = '{}' is not a number", path, number, k + 1, fields[k]));
       return v;
