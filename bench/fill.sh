@@ -13,6 +13,11 @@
 #   dt12     walls, dt = t_c/12.5 (the shear's validated step)
 #   loose    dt12 with settle_tol 3e-3 and cut_tol 3e-2
 #   drag     dt12 with a settling drag of 50/s
+#   damp5    loose with 5 times the contact damping (fill_damping 5)
+#   damp10   loose with 10 times the contact damping
+#   quick    loose, a drop of one fall time (not 1.5) and 1.1 times the grains a packing of height H
+#            holds (fill_excess, not 1.25), so that the cut removes few and the packing springs back
+#            little
 # Each fill runs in.fill on the scene's cell, in DIR/<scene>/<way>-s<seed>/ (DIR default
 # out/bench-fill); a fill whose packing is there is kept, so a second call only fills gaps. The
 # ways alternate, so that a busy machine slows them alike. Per packing its statistics
@@ -36,12 +41,15 @@ done
 report=${report:-$root/bench/results/fill-$scene.txt}
 scale=$(scene_scale "$scene") || exit 2
 mapfile -t mpi < <(mpi_launcher "$np")
-declare -A ways=([before]="-var fill_dt_frac 25 -var wall_every 0 -var settle_tol 1e-3 -var cut_tol 1e-2 -var settle_drag 0"
-  [walls]="-var fill_dt_frac 25 -var wall_every 10 -var settle_tol 1e-3 -var cut_tol 1e-2 -var settle_drag 0"
-  [loose25]="-var fill_dt_frac 25 -var wall_every 10 -var settle_tol 3e-3 -var cut_tol 3e-2 -var settle_drag 0"
-  [dt12]="-var fill_dt_frac 12.5 -var wall_every 10 -var settle_tol 1e-3 -var cut_tol 1e-2 -var settle_drag 0"
-  [loose]="-var fill_dt_frac 12.5 -var wall_every 10 -var settle_tol 3e-3 -var cut_tol 3e-2 -var settle_drag 0"
-  [drag]="-var fill_dt_frac 12.5 -var wall_every 10 -var settle_tol 1e-3 -var cut_tol 1e-2 -var settle_drag 50")
+declare -A ways=([before]="-var fill_dt_frac 25 -var wall_every 0 -var settle_tol 1e-3 -var cut_tol 1e-2 -var settle_drag 0 -var fill_damping 1 -var drop_time 1.5 -var fill_excess 1.25"
+  [walls]="-var fill_dt_frac 25 -var wall_every 10 -var settle_tol 1e-3 -var cut_tol 1e-2 -var settle_drag 0 -var fill_damping 1 -var drop_time 1.5 -var fill_excess 1.25"
+  [loose25]="-var fill_dt_frac 25 -var wall_every 10 -var settle_tol 3e-3 -var cut_tol 3e-2 -var settle_drag 0 -var fill_damping 1 -var drop_time 1.5 -var fill_excess 1.25"
+  [dt12]="-var fill_dt_frac 12.5 -var wall_every 10 -var settle_tol 1e-3 -var cut_tol 1e-2 -var settle_drag 0 -var fill_damping 1 -var drop_time 1.5 -var fill_excess 1.25"
+  [loose]="-var fill_dt_frac 12.5 -var wall_every 10 -var settle_tol 3e-3 -var cut_tol 3e-2 -var settle_drag 0 -var fill_damping 1 -var drop_time 1.5 -var fill_excess 1.25"
+  [drag]="-var fill_dt_frac 12.5 -var wall_every 10 -var settle_tol 1e-3 -var cut_tol 1e-2 -var settle_drag 50 -var fill_damping 1 -var drop_time 1.5 -var fill_excess 1.25"
+  [damp5]="-var fill_dt_frac 12.5 -var wall_every 10 -var settle_tol 3e-3 -var cut_tol 3e-2 -var settle_drag 0 -var fill_damping 5 -var drop_time 1.5 -var fill_excess 1.25"
+  [damp10]="-var fill_dt_frac 12.5 -var wall_every 10 -var settle_tol 3e-3 -var cut_tol 3e-2 -var settle_drag 0 -var fill_damping 10 -var drop_time 1.5 -var fill_excess 1.25"
+  [quick]="-var fill_dt_frac 12.5 -var wall_every 10 -var settle_tol 3e-3 -var cut_tol 3e-2 -var settle_drag 0 -var fill_damping 1 -var drop_time 1 -var fill_excess 1.1")
 for way in "${order[@]}"; do
   [[ -n ${ways[$way]+set} ]] || { echo "fill: unknown way '$way' (${!ways[*]})" >&2; exit 2; }
 done

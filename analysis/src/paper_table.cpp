@@ -78,8 +78,29 @@ std::vector<PaperRow> read_paper_table_csv(const std::filesystem::path &path)
   return parse_paper_table_csv(in, path.string());
 }
 
+const PaperRow *paper_row_of(const std::vector<PaperRow> &paper, double kc_N_per_m)
+{
+  const auto p = std::find_if(paper.begin(), paper.end(), [&](const PaperRow &x) {
+    return std::abs(x.kc_N_per_m - kc_N_per_m) < 1e-9;
+  });
+  return p == paper.end() ? nullptr : &*p;
+}
+
+std::vector<SweepRow> paper_range_refits(const std::vector<SweepRow> &ours,
+                                         const std::vector<PaperRow> &paper)
+{
+  std::vector<SweepRow> out;
+  for (const auto &r : ours) {
+    const PaperRow *p = paper_row_of(paper, r.kc_N_per_m);
+    if (!p || (p->zmin_over_H == r.zmin_over_H && p->zmax_over_H == r.zmax_over_H)) continue;
+    out.push_back(refit_sweep_row(r, p->zmin_over_H, p->zmax_over_H));
+  }
+  return out;
+}
+
 std::string side_by_side_markdown(const std::vector<SweepRow> &ours,
-                                  const std::vector<PaperRow> &paper)
+                                  const std::vector<PaperRow> &paper,
+                                  const std::vector<SweepRow> &refitted)
 {
   std::vector<SweepRow> rows = ours;
   std::sort(rows.begin(), rows.end(),
@@ -91,10 +112,13 @@ std::string side_by_side_markdown(const std::vector<SweepRow> &ours,
                      r.bond_number ? pm(r.bond_number) : r.bond_status, pm(r.A1), pm(r.A2),
                      r.beta ? pm(r.beta) : r.unger_status, r.zmin_over_H, r.zmax_over_H,
                      pm(paper_wtop(r), 1e3), r.gamma ? pm(r.gamma) : r.ries_status);
-    const auto p = std::find_if(paper.begin(), paper.end(), [&](const PaperRow &x) {
-      return std::abs(x.kc_N_per_m - r.kc_N_per_m) < 1e-9;
-    });
-    if (p == paper.end()) {
+    for (const auto &f : refitted)
+      if (f.source == r.source)
+        s += fmt::format("| | ours, the paper's z/H range | | | | {} | {:g}-{:g} | {} | {} |\n",
+                         f.beta ? pm(f.beta) : f.unger_status, f.zmin_over_H, f.zmax_over_H,
+                         pm(paper_wtop(f), 1e3), f.gamma ? pm(f.gamma) : f.ries_status);
+    const PaperRow *p = paper_row_of(paper, r.kc_N_per_m);
+    if (!p) {
       s += "| | paper | — | — | — | — | — | — | — |\n";
       continue;
     }

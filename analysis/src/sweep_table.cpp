@@ -1,5 +1,7 @@
 #include "splitbottom/sweep_table.hpp"
 
+#include "splitbottom/band_analysis.hpp"
+#include "splitbottom/profile_io.hpp"
 #include "splitbottom/run_info.hpp"
 
 #include "json_input.hpp"
@@ -37,6 +39,14 @@ std::optional<Measured> parameter(const nlohmann::json &fit, const std::string &
         fmt::format("{}: an ok fit without parameter '{}'", file.string(), name));
   const auto &p = fit["parameters"][name];
   return Measured{number(p, "value", file), number(p, "error", file)};
+}
+
+// a parameter of an ok fit of the library, else nothing
+std::optional<Measured> parameter(const FitResult &fit, std::string_view name)
+{
+  const FitParameter *p = fit.find(name);
+  if (!fit.ok() || !p) return std::nullopt;
+  return Measured{p->value, p->error};
 }
 
 std::string pm(const std::optional<Measured> &m, double scale = 1.0)
@@ -167,6 +177,30 @@ std::optional<Measured> width_at(const std::vector<BandPoint> &rows, double z_ov
                     std::hypot((1.0 - t) * lo.W_m.error, t * hi.W_m.error)};
   }
   return std::nullopt;
+}
+
+SweepRow refit_sweep_row(const SweepRow &row, double zmin_over_H, double zmax_over_H)
+{
+  if (!(zmin_over_H >= 0.0 && zmin_over_H < zmax_over_H))
+    throw std::invalid_argument(fmt::format("refit of {}: the z/H range {}-{} is empty or inverted",
+                                            row.source, zmin_over_H, zmax_over_H));
+  BandAnalysisOptions options; // the geometry of the row's own fit (fit.json), default options
+  options.H_m = row.H_m;
+  options.Rs_m = row.Rs_m;
+  options.base_height_m = row.base_height_m;
+  options.zmin_over_H = zmin_over_H;
+  options.zmax_over_H = zmax_over_H;
+  const BandAnalysis band =
+      analyse_band(read_profile_csv(fs::path(row.source) / "profile.csv"), options);
+  SweepRow out = row;
+  out.zmin_over_H = band.zmin_over_H;
+  out.zmax_over_H = band.zmax_over_H;
+  out.unger_status = std::string(to_string(band.unger.status));
+  out.beta = parameter(band.unger, "beta");
+  out.ries_status = std::string(to_string(band.ries.status));
+  out.Wtop_m = parameter(band.ries, "Wtop");
+  out.gamma = parameter(band.ries, "gamma");
+  return out;
 }
 
 SweepRow read_sweep_row(const fs::path &folder)

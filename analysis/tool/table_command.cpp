@@ -328,12 +328,27 @@ int run_table(const TableArgs &args)
   fmt::print("{}", markdown);
   if (!args.markdown_out.empty()) open_file(args.markdown_out) << markdown;
   if (!args.csv_out.empty()) open_file(args.csv_out) << splitbottom::sweep_table_csv(rows);
-  if (!args.side_by_side_out.empty())
-    open_file(args.side_by_side_out)
-        << "Table I, ours and the paper's (Wtop: Ries' law below Bo = 1, W at z/H = 0.6 above, "
-           "as the paper takes it):\n\n"
-        << splitbottom::side_by_side_markdown(rows, paper) << "\nThe paper's claims:\n\n"
-        << splitbottom::claims_markdown(splitbottom::judge_claims(rows, paper));
+  if (!args.side_by_side_out.empty()) {
+    // the laws also over the paper's z/H range of each kc, where it differs from ours
+    const auto refitted = splitbottom::paper_range_refits(rows, paper);
+    auto side = open_file(args.side_by_side_out);
+    side << "Table I, ours and the paper's (Wtop: Ries' law below Bo = 1, W at z/H = 0.6 above, "
+            "as the paper takes it):\n\n"
+         << splitbottom::side_by_side_markdown(rows, paper, refitted) << "\nThe paper's claims:\n\n"
+         << splitbottom::claims_markdown(splitbottom::judge_claims(rows, paper));
+    if (!refitted.empty()) {
+      // every row as the paper fitted it: its own range where the paper's differs
+      std::vector<splitbottom::SweepRow> as_paper;
+      for (const auto &r : rows) {
+        const auto f = std::find_if(refitted.begin(), refitted.end(),
+                                    [&](const auto &x) { return x.source == r.source; });
+        as_paper.push_back(f == refitted.end() ? r : *f);
+      }
+      side << "\nThe same claims with the laws of every row fitted over the paper's z/H range of "
+              "its kc:\n\n"
+           << splitbottom::claims_markdown(splitbottom::judge_claims(as_paper, paper));
+    }
+  }
   for (const auto *job : {&force_job, &sweep_job}) {
     if (job->out.empty()) continue;
     WorkDir dir("");

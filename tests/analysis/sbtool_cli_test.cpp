@@ -234,6 +234,23 @@ TEST_F(SbtoolCli, TableCollectsFittedRuns)
                          std::istreambuf_iterator<char>());
   EXPECT_CONTAINS(side, "| | paper | 2.85 | 0.49 ± 0.005 |");
   EXPECT_CONTAINS(side, "| A1 = A2 = 0.5 at every Bo |");
+  // kc = 100 fitted again over the paper's z/H range for it, 0.1-0.6, under its own row: the
+  // synthetic beta again (kc = 0 has the paper's range, 0.1-1, already and no such row)
+  const auto own = side.find("| 100 | ours |");
+  const auto refit = side.find("| | ours, the paper's z/H range |");
+  ASSERT_NE(own, std::string::npos) << side;
+  ASSERT_NE(refit, std::string::npos) << side;
+  EXPECT_GT(refit, own);
+  EXPECT_EQ(side.find("| | ours, the paper's z/H range |", refit + 1), std::string::npos) << side;
+  std::vector<std::string> cells;
+  {
+    std::istringstream line(side.substr(refit, side.find('\n', refit) - refit));
+    for (std::string c; std::getline(line, c, '|');) cells.push_back(c);
+  }
+  ASSERT_GE(cells.size(), 10u) << side;
+  EXPECT_EQ(cells[7], " 0.1-0.6 ");
+  EXPECT_NEAR(std::stod(cells[6]), 2.2, 0.05);
+  EXPECT_CONTAINS(side, "The same claims with the laws of every row fitted over the paper's z/H");
   EXPECT_EQ(run("table --in '" + path("kc0") + "' --side-by-side x.md").exit_code, 2);
   EXPECT_EQ(run("table --in '" + path("kc0") + "' --paper '" + paper + "'").exit_code, 2);
 

@@ -31,9 +31,19 @@ std::vector<PaperRow> read_paper_table_csv(const std::filesystem::path &path);
 
 // Ours and the paper's, per kc of the sweep (the paper's row of the same kc, "—" without one):
 // Bo, A1, A2, beta, the z/H range, Wtop in the paper's convention (Ries below Bo = 1, W at
-// z/H = 0.6 above) and gamma.
+// z/H = 0.6 above) and gamma. `refitted`: rows of ours fitted again over the paper's z/H range
+// of their kc (refit_sweep_row, paper_range_refits), each shown under its row.
 std::string side_by_side_markdown(const std::vector<SweepRow> &ours,
-                                  const std::vector<PaperRow> &paper);
+                                  const std::vector<PaperRow> &paper,
+                                  const std::vector<SweepRow> &refitted = {});
+
+// The paper's row of kc, or nullptr.
+const PaperRow *paper_row_of(const std::vector<PaperRow> &paper, double kc_N_per_m);
+
+// Each row of ours whose kc has a paper row with another z/H range, fitted again over that range
+// (refit_sweep_row; needs the row folder's profile.csv, else throws naming it).
+std::vector<SweepRow> paper_range_refits(const std::vector<SweepRow> &ours,
+                                         const std::vector<PaperRow> &paper);
 
 struct ClaimVerdict {
   std::string claim;

@@ -93,6 +93,14 @@ struct SweepRow {
 // Throws std::runtime_error naming the file and the entry for a missing or malformed file.
 SweepRow read_sweep_row(const std::filesystem::path &folder);
 
+// The row with Unger's and Ries' laws fitted again over another z/H range (the paper's Table I
+// narrows it at strong cohesion): from the folder's profile.csv (row.source), with the row's
+// geometry (H, Rs, z0, as its fit.json gave them) and the default fit options of `sbtool fit`.
+// The erf rows do not depend on the range, so the quantities at the top surface and W at
+// z/H = 0.6 stay the row's. Throws std::runtime_error naming the file when profile.csv cannot be
+// read, std::invalid_argument for an empty or inverted range.
+SweepRow refit_sweep_row(const SweepRow &row, double zmin_over_H, double zmax_over_H);
+
 // Rows sorted by kc. Lengths in the markdown table: H, Wtop in m (as the paper), Rs - Rc and W at
 // the top in mean diameters.
 std::string sweep_table_markdown(const std::vector<SweepRow> &rows);
