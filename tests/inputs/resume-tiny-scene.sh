@@ -11,7 +11,9 @@ run_scene=$1 packings=$2/packings work=$3
 rm -rf "$work"
 mkdir -p "$work/one" "$work/two"
 cp -r "$packings" "$work/one/" && cp -r "$packings" "$work/two/"
-knobs=(--scene tiny --kc 10 --np 1 --var angle=0.05 --var restart_every=0.025
+# restart files every 0.03 rad, not a whole number of the tiny scene's 0.025 rad profile blocks:
+# the shear rounds them to block ends, or the resumed run would lose the block it began inside
+knobs=(--scene tiny --kc 10 --np 1 --var angle=0.05 --var restart_every=0.03
   --var snapshot_every=0.025)
 fail() { echo "FAIL: $*" >&2; exit 1; }
 
