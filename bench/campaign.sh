@@ -116,9 +116,7 @@ for kc in $kcs; do
     *) failed+=("kc=$kc: analysis failed") ;;
   esac
   # the approach to the steady state, per 0.1 rad, to judge the averaging window by
-  # (the run named from the repository, so that the committed table names no machine's path)
-  [[ ! -d $dest ]] || (cd "$ROOT" && "$sbtool" windows --run "$(realpath --relative-to="$ROOT" "$run")" \
-    --csv "$dest/windows.csv") >"$dest/windows.txt" 2>&1 ||
+  [[ ! -d $dest ]] || sbtool_windows "$run" "$dest" ||
     failed+=("kc=$kc: sbtool windows failed (see $dest/windows.txt)")
 done
 

@@ -3,7 +3,11 @@
 #
 #   bench/neighbor.sh [--scene half] [--kc 0] [--angle 0.005] [--rounds 2] [--np 2]
 #                     [--skins "0.3 0.6 1.0"] [--packings DIR | --packing FILE]
-#                     [--resume RUN/shear.<step>.restart]
+#                     [--resume RUN/shear.<step>.restart] [--knob NAME --values "A B ..."]
+#
+# --knob NAME --values: another shear knob than the skin in its place (e.g. --knob floor_k
+# --values "0 5000": a stiff floor, which holds the grains that reach it at the split, against the
+# default; report bench/results/neighbor-<scene>-np<np>-<knob>.txt).
 #
 # Shears the scene's packing (made by inputs/run-scene in DIR/packings, default out/campaign, so
 # that it is the sweep's) by `angle` rad with each skin (in.shear's `skin`, in units of the
@@ -20,22 +24,26 @@ root=$(cd "$here/.." && pwd)
 source "$here/shear-lib.sh"
 need_sbtool
 scene=half kc=0 angle=0.005 rounds=2 np=2 skins="0.3 0.6 1.0" packings=$root/out/campaign
-packing="" resume=""
+packing="" resume="" knob=skin
 while [[ $# -gt 0 ]]; do
   case $1 in
     --scene) scene=$2; shift 2 ;; --kc) kc=$2; shift 2 ;; --angle) angle=$2; shift 2 ;;
     --rounds) rounds=$2; shift 2 ;; --np) np=$2; shift 2 ;; --skins) skins=$2; shift 2 ;;
     --packings) packings=$2; shift 2 ;; --packing) packing=$2; shift 2 ;;
     --resume) resume=$2; shift 2 ;;
+    --knob) knob=$2; shift 2 ;; --values) skins=$2; shift 2 ;;
     *) echo "neighbor: unknown argument '$1'" >&2; exit 2 ;;
   esac
 done
+[[ $knob =~ ^[a-z_]+$ ]] || { echo "neighbor: --knob '$knob' is not a knob name" >&2; exit 2; }
 for s in $skins; do
-  [[ $s =~ ^[0-9]*\.?[0-9]+$ ]] || { echo "neighbor: skin '$s' is not a positive number" >&2; exit 2; }
+  [[ $s =~ ^[0-9]*\.?[0-9]+([eE][-+]?[0-9]+)?$ ]] || { echo "neighbor: $knob '$s' is not a non-negative number" >&2; exit 2; }
 done
 scale=$(scene_scale "$scene") || exit 2
 [[ -n $packing ]] || packing=$("$root/inputs/run-scene" --scene "$scene" --out "$packings" --fill-only)
 [[ -f $packing ]] || { echo "neighbor: no packing '$packing'" >&2; exit 2; }
+packing=$(realpath "$packing") # the runs work in their own folders
+[[ -z $resume ]] || resume=$(realpath -m "$resume")
 end=$angle from=()
 if [[ -n $resume ]]; then
   end=$(resume_end "$resume" "$angle") ||
@@ -47,24 +55,26 @@ mkdir -p "$work"
 logs=()
 for round in $(seq 1 "$rounds"); do
   for s in $skins; do
-    dir=$work/$scene-np$np-skin$s-$round
-    short_shear "$dir" "$np" "$scale" "$packing" "$kc" "$end" ${from[@]+"${from[@]}"} -var skin "$s" ||
-      { tail -n 5 "$dir/screen.txt" >&2; echo "neighbor: the run with skin $s failed" >&2; exit 1; }
-    logs+=(--log "skin$s=$dir/screen.txt")
+    dir=$work/$scene-np$np-$knob$s-$round
+    short_shear "$dir" "$np" "$scale" "$packing" "$kc" "$end" ${from[@]+"${from[@]}"} -var "$knob" "$s" ||
+      { tail -n 5 "$dir/screen.txt" >&2; echo "neighbor: the run with $knob $s failed" >&2; exit 1; }
+    logs+=(--log "$knob$s=$dir/screen.txt")
   done
 done
 first=${skins%% *}
-report=$root/bench/results/neighbor-$scene-np$np.txt
+suffix=
+[[ $knob == skin ]] || suffix=-$knob
+report=$root/bench/results/neighbor-$scene-np$np$suffix.txt
 {
-  echo "# bench/neighbor.sh --scene $scene --kc $kc --angle $angle --rounds $rounds --np $np --skins \"$skins\"${resume:+ --resume <run>/$(basename "$resume")} (packing $(basename "$packing"))"
-  echo "# $(grep -m1 '^GRAINS' "$work/$scene-np$np-skin$first-1/screen.txt")"
-  echo "# skin in units of the smallest radius (in.shear's default: 0.3)"
-  "$SBTOOL" timing --reference "skin$first" --breakdown "${logs[@]}"
+  echo "# bench/neighbor.sh --scene $scene --kc $kc --angle $angle --rounds $rounds --np $np --knob $knob --values \"$skins\"${resume:+ --resume <run>/$(basename "$resume")} (packing $(basename "$packing"))"
+  echo "# $(grep -m1 '^GRAINS' "$work/$scene-np$np-$knob$first-1/screen.txt")"
+  [[ $knob != skin ]] || echo "# skin in units of the smallest radius (in.shear's default: 0.3)"
+  "$SBTOOL" timing --reference "$knob$first" --breakdown "${logs[@]}"
   echo
   echo "# round 1: list builds, dangerous builds, neighbours per atom"
   for s in $skins; do
-    f=$work/$scene-np$np-skin$s-1/screen.txt
-    printf 'skin%-6s builds %6s  dangerous %4s  neighbours/atom %s\n' "$s" \
+    f=$work/$scene-np$np-$knob$s-1/screen.txt
+    printf '%s%-6s builds %6s  dangerous %4s  neighbours/atom %s\n' "$knob" "$s" \
       "$(sed -n 's/^Neighbor list builds = //p' "$f")" "$(sed -n 's/^Dangerous builds = //p' "$f")" \
       "$(sed -n 's/^Ave neighs\/atom = //p' "$f")"
   done

@@ -179,9 +179,7 @@ if [[ ${#refs[@]} -ge 4 ]]; then
     runv=${runv:-$v}
     # a committed study's runs need not be here: keep the windows of the runs that are not
     [[ -f $runs/$runv/half/$(basename "$d")/scene.env ]] || continue
-    # (the run named from the repository, so that the committed table names no machine's path)
-    (cd "$root" && "$sbtool" windows --run "$(realpath --relative-to="$root" "$runs/$runv/half/$(basename "$d")")" \
-      --csv "$d/windows.csv") >"$d/windows.txt" 2>&1 || true
+    sbtool_windows "$runs/$runv/half/$(basename "$d")" "$d" || true
   done
 fi
 # the command that regenerates the whole study (finished runs are kept, so it only fills gaps)

@@ -4,6 +4,7 @@
 #   LMP, SBTOOL                     unless already set in the environment
 #   LAMMPS_PLUGIN_PATH (exported)   unless already set
 #   mpi_launcher N                  prints the launcher words for N ranks, one per line (none for 1)
+#   sbtool_windows RUN DIR          sbtool windows of a run into DIR/windows.txt and windows.csv
 # Missing programs are reported by need_lmp / need_sbtool, naming what to build.
 build=${SPLITBOTTOM_BUILD_DIR:-$root/build}
 if [[ -f $build/tools.env ]]; then
@@ -42,4 +43,13 @@ mpi_launcher() {
       [[ $(id -u) -ne 0 ]] || echo --allow-run-as-root
       ;;
   esac
+}
+
+# The approach of a run to its steady state per 0.1 rad (sbtool windows) into DIR/windows.txt and
+# DIR/windows.csv, the run named from the repository, so that committed results name no machine's
+# path. Returns sbtool's status.
+sbtool_windows() {
+  local run=$1 dir=$2
+  (cd "$root" && "$SBTOOL" windows --run "$(realpath --relative-to="$root" "$run")" \
+    --csv "$dir/windows.csv") >"$dir/windows.txt" 2>&1
 }
