@@ -86,21 +86,21 @@ const PaperRow *paper_row_of(const std::vector<PaperRow> &paper, double kc_N_per
   return p == paper.end() ? nullptr : &*p;
 }
 
-std::vector<SweepRow> paper_range_refits(const std::vector<SweepRow> &ours,
-                                         const std::vector<PaperRow> &paper)
+std::vector<SweepRow> fitted_as_paper(const std::vector<SweepRow> &ours,
+                                      const std::vector<PaperRow> &paper)
 {
   std::vector<SweepRow> out;
   for (const auto &r : ours) {
     const PaperRow *p = paper_row_of(paper, r.kc_N_per_m);
-    if (!p || (p->zmin_over_H == r.zmin_over_H && p->zmax_over_H == r.zmax_over_H)) continue;
-    out.push_back(refit_sweep_row(r, p->zmin_over_H, p->zmax_over_H));
+    const bool same = !p || (p->zmin_over_H == r.zmin_over_H && p->zmax_over_H == r.zmax_over_H);
+    out.push_back(same ? r : refit_sweep_row(r, p->zmin_over_H, p->zmax_over_H));
   }
   return out;
 }
 
 std::string side_by_side_markdown(const std::vector<SweepRow> &ours,
                                   const std::vector<PaperRow> &paper,
-                                  const std::vector<SweepRow> &refitted)
+                                  const std::vector<SweepRow> &as_paper)
 {
   std::vector<SweepRow> rows = ours;
   std::sort(rows.begin(), rows.end(),
@@ -112,8 +112,9 @@ std::string side_by_side_markdown(const std::vector<SweepRow> &ours,
                      r.bond_number ? pm(r.bond_number) : r.bond_status, pm(r.A1), pm(r.A2),
                      r.beta ? pm(r.beta) : r.unger_status, r.zmin_over_H, r.zmax_over_H,
                      pm(paper_wtop(r), 1e3), r.gamma ? pm(r.gamma) : r.ries_status);
-    for (const auto &f : refitted)
-      if (f.source == r.source)
+    for (const auto &f : as_paper)
+      if (f.source == r.source &&
+          (f.zmin_over_H != r.zmin_over_H || f.zmax_over_H != r.zmax_over_H))
         s += fmt::format("| | ours, the paper's z/H range | | | | {} | {:g}-{:g} | {} | {} |\n",
                          f.beta ? pm(f.beta) : f.unger_status, f.zmin_over_H, f.zmax_over_H,
                          pm(paper_wtop(f), 1e3), f.gamma ? pm(f.gamma) : f.ries_status);

@@ -330,24 +330,20 @@ int run_table(const TableArgs &args)
   if (!args.csv_out.empty()) open_file(args.csv_out) << splitbottom::sweep_table_csv(rows);
   if (!args.side_by_side_out.empty()) {
     // the laws also over the paper's z/H range of each kc, where it differs from ours
-    const auto refitted = splitbottom::paper_range_refits(rows, paper);
+    const auto as_paper = splitbottom::fitted_as_paper(rows, paper);
     auto side = open_file(args.side_by_side_out);
     side << "Table I, ours and the paper's (Wtop: Ries' law below Bo = 1, W at z/H = 0.6 above, "
             "as the paper takes it):\n\n"
-         << splitbottom::side_by_side_markdown(rows, paper, refitted) << "\nThe paper's claims:\n\n"
+         << splitbottom::side_by_side_markdown(rows, paper, as_paper) << "\nThe paper's claims:\n\n"
          << splitbottom::claims_markdown(splitbottom::judge_claims(rows, paper));
-    if (!refitted.empty()) {
-      // every row as the paper fitted it: its own range where the paper's differs
-      std::vector<splitbottom::SweepRow> as_paper;
-      for (const auto &r : rows) {
-        const auto f = std::find_if(refitted.begin(), refitted.end(),
-                                    [&](const auto &x) { return x.source == r.source; });
-        as_paper.push_back(f == refitted.end() ? r : *f);
-      }
+    const bool refitted =
+        !std::equal(rows.begin(), rows.end(), as_paper.begin(), [](const auto &a, const auto &b) {
+          return a.zmin_over_H == b.zmin_over_H && a.zmax_over_H == b.zmax_over_H;
+        });
+    if (refitted)
       side << "\nThe same claims with the laws of every row fitted over the paper's z/H range of "
               "its kc:\n\n"
            << splitbottom::claims_markdown(splitbottom::judge_claims(as_paper, paper));
-    }
   }
   for (const auto *job : {&force_job, &sweep_job}) {
     if (job->out.empty()) continue;

@@ -31,19 +31,20 @@ std::vector<PaperRow> read_paper_table_csv(const std::filesystem::path &path);
 
 // Ours and the paper's, per kc of the sweep (the paper's row of the same kc, "—" without one):
 // Bo, A1, A2, beta, the z/H range, Wtop in the paper's convention (Ries below Bo = 1, W at
-// z/H = 0.6 above) and gamma. `refitted`: rows of ours fitted again over the paper's z/H range
-// of their kc (refit_sweep_row, paper_range_refits), each shown under its row.
+// z/H = 0.6 above) and gamma. `as_paper` (fitted_as_paper): each row of ours as the paper fitted
+// it; a row whose z/H range differs from ours is shown under ours.
 std::string side_by_side_markdown(const std::vector<SweepRow> &ours,
                                   const std::vector<PaperRow> &paper,
-                                  const std::vector<SweepRow> &refitted = {});
+                                  const std::vector<SweepRow> &as_paper = {});
 
 // The paper's row of kc, or nullptr.
 const PaperRow *paper_row_of(const std::vector<PaperRow> &paper, double kc_N_per_m);
 
-// Each row of ours whose kc has a paper row with another z/H range, fitted again over that range
-// (refit_sweep_row; needs the row folder's profile.csv, else throws naming it).
-std::vector<SweepRow> paper_range_refits(const std::vector<SweepRow> &ours,
-                                         const std::vector<PaperRow> &paper);
+// Every row of ours as the paper fitted it, in the same order: fitted again over the z/H range
+// of the paper's row of its kc where that differs from ours (refit_sweep_row; needs the row
+// folder's profile.csv, else throws naming it), the row itself otherwise.
+std::vector<SweepRow> fitted_as_paper(const std::vector<SweepRow> &ours,
+                                      const std::vector<PaperRow> &paper);
 
 struct ClaimVerdict {
   std::string claim;
