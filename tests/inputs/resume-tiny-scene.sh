@@ -59,6 +59,21 @@ grep -q "^pair_coeff .*linear_nohistory [0-9.e+-]* 0.02$" "$work/pk/tiny/kc0/log
   fail "the shear did not use a viscous tangential force with mu = 0.02"
 grep -q "^pair_coeff * \* \* luding/fn " "$work/pk/tiny/kc0/log.0.lammps" || fail "the shear did not use luding/fn"
 grep -qx "normal_model=luding/fn" "$work/pk/tiny/kc0/scene.env" || fail "scene.env does not record luding/fn"
+
+# an unfinished run of a given packing is keyed by the defaults of parameters.lmp too: a changed
+# default starts a new run, where it would have continued the old one with other physics
+copy=$work/decks
+mkdir -p "$copy"
+cp -r "$(dirname "$run_scene")" "$copy/inputs"
+ln -s "$(cd "$(dirname "$run_scene")/.." && pwd)/tools" "$copy/tools"
+key() { "$1" "${knobs[@]}" --packing "$given" --out "$work/keys" --partial-path; }
+before=$(key "$copy/inputs/run-scene")
+[[ $before == "$(key "$run_scene")" ]] || fail "a copy of the decks keys the run otherwise"
+sed -i 's/^\(variable floor_k *index\) [0-9.]* /\1 1234.5 /' "$copy/inputs/split-bottom/parameters.lmp"
+grep -q '^variable floor_k *index 1234.5 ' "$copy/inputs/split-bottom/parameters.lmp" ||
+  fail "the test could not change the default of floor_k"
+[[ $(key "$copy/inputs/run-scene") != "$before" ]] || fail "a changed default of parameters.lmp keeps the run's key"
+[[ ! -e $work/keys ]] || fail "--partial-path wrote something"
 # the run's parameter file says what ran
 params=$work/pk/tiny/kc0/parameters.txt
 for line in law.normal_model=luding/fn law.tangential=viscous law.mu=0.02 law.kp_N_per_m=500 \
