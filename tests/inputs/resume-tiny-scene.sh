@@ -60,20 +60,30 @@ grep -q "^pair_coeff .*linear_nohistory [0-9.e+-]* 0.02$" "$work/pk/tiny/kc0/log
 grep -q "^pair_coeff * \* \* luding/fn " "$work/pk/tiny/kc0/log.0.lammps" || fail "the shear did not use luding/fn"
 grep -qx "normal_model=luding/fn" "$work/pk/tiny/kc0/scene.env" || fail "scene.env does not record luding/fn"
 
-# an unfinished run of a given packing is keyed by the defaults of parameters.lmp too: a changed
-# default starts a new run, where it would have continued the old one with other physics
+# an unfinished run of a given packing and a packing are keyed by every file of their stage,
+# defaults included: a changed default starts a new run, where it would have continued the old
+# one with other physics, and a changed deck makes a new packing
 copy=$work/decks
 mkdir -p "$copy"
 cp -r "$(dirname "$run_scene")" "$copy/inputs"
 ln -s "$(cd "$(dirname "$run_scene")/.." && pwd)/tools" "$copy/tools"
+decks=$copy/inputs/split-bottom
 key() { "$1" "${knobs[@]}" --packing "$given" --out "$work/keys" --partial-path; }
-before=$(key "$copy/inputs/run-scene")
+pk() { "$1" --scene tiny --out "$work/keys" --packing-path; }
+before=$(key "$copy/inputs/run-scene") pk_before=$(pk "$copy/inputs/run-scene")
 [[ $before == "$(key "$run_scene")" ]] || fail "a copy of the decks keys the run otherwise"
-sed -i 's/^\(variable floor_k *index\) [0-9.]* /\1 1234.5 /' "$copy/inputs/split-bottom/parameters.lmp"
-grep -q '^variable floor_k *index 1234.5 ' "$copy/inputs/split-bottom/parameters.lmp" ||
+[[ $pk_before == "$(pk "$run_scene")" ]] || fail "a copy of the decks keys the packing otherwise"
+sed -i 's/^\(variable floor_k *index\) [0-9.]* /\1 1234.5 /' "$decks/parameters.lmp"
+grep -q '^variable floor_k *index 1234.5 ' "$decks/parameters.lmp" ||
   fail "the test could not change the default of floor_k"
-[[ $(key "$copy/inputs/run-scene") != "$before" ]] || fail "a changed default of parameters.lmp keeps the run's key"
-[[ ! -e $work/keys ]] || fail "--partial-path wrote something"
+after=$(key "$copy/inputs/run-scene")
+[[ $after != "$before" ]] || fail "a changed default of parameters.lmp keeps the run's key"
+echo "# changed" >>"$decks/timestep.lmp"
+[[ $(key "$copy/inputs/run-scene") != "$after" ]] || fail "a changed timestep.lmp keeps the run's key"
+pk_after=$(pk "$copy/inputs/run-scene")
+echo "# changed" >>"$decks/cut-to-count.lmp"
+[[ $(pk "$copy/inputs/run-scene") != "$pk_after" ]] || fail "a changed cut-to-count.lmp keeps the packing's key"
+[[ ! -e $work/keys ]] || fail "--partial-path or --packing-path wrote something"
 # the run's parameter file says what ran
 params=$work/pk/tiny/kc0/parameters.txt
 for line in law.normal_model=luding/fn law.tangential=viscous law.mu=0.02 law.kp_N_per_m=500 \
