@@ -18,6 +18,10 @@
 #   quick    loose, a drop of one fall time (not 1.5) and 1.1 times the grains a packing of height H
 #            holds (fill_excess, not 1.25), so that the cut removes few and the packing springs back
 #            little
+#   dt5      loose at dt = t_c/5: t_c is that of the stiffest branch (kp) for the lightest pair, and
+#            a typical contact (k2 near k1 + 0.15 (kp - k1), grains of mean size) lasts about 3
+#            times longer, so a typical contact still takes about 15 steps
+#   dt4      loose at dt = t_c/4
 # Each fill runs in.fill on the scene's cell, in DIR/<scene>/<way>-s<seed>/ (DIR default
 # out/bench-fill); a fill whose packing is there is kept, so a second call only fills gaps. The
 # ways alternate, so that a busy machine slows them alike. Per packing its statistics
@@ -49,7 +53,9 @@ declare -A ways=([before]="-var fill_dt_frac 25 -var wall_every 0 -var settle_to
   [drag]="-var fill_dt_frac 12.5 -var wall_every 10 -var settle_tol 1e-3 -var cut_tol 1e-2 -var settle_drag 50 -var fill_damping 1 -var drop_time 1.5 -var fill_excess 1.25"
   [damp5]="-var fill_dt_frac 12.5 -var wall_every 10 -var settle_tol 3e-3 -var cut_tol 3e-2 -var settle_drag 0 -var fill_damping 5 -var drop_time 1.5 -var fill_excess 1.25"
   [damp10]="-var fill_dt_frac 12.5 -var wall_every 10 -var settle_tol 3e-3 -var cut_tol 3e-2 -var settle_drag 0 -var fill_damping 10 -var drop_time 1.5 -var fill_excess 1.25"
-  [quick]="-var fill_dt_frac 12.5 -var wall_every 10 -var settle_tol 3e-3 -var cut_tol 3e-2 -var settle_drag 0 -var fill_damping 1 -var drop_time 1 -var fill_excess 1.1")
+  [quick]="-var fill_dt_frac 12.5 -var wall_every 10 -var settle_tol 3e-3 -var cut_tol 3e-2 -var settle_drag 0 -var fill_damping 1 -var drop_time 1 -var fill_excess 1.1"
+  [dt5]="-var fill_dt_frac 5 -var wall_every 10 -var settle_tol 3e-3 -var cut_tol 3e-2 -var settle_drag 0 -var fill_damping 1 -var drop_time 1.5 -var fill_excess 1.25"
+  [dt4]="-var fill_dt_frac 4 -var wall_every 10 -var settle_tol 3e-3 -var cut_tol 3e-2 -var settle_drag 0 -var fill_damping 1 -var drop_time 1.5 -var fill_excess 1.25")
 for way in "${order[@]}"; do
   [[ -n ${ways[$way]+set} ]] || { echo "fill: unknown way '$way' (${!ways[*]})" >&2; exit 2; }
 done

@@ -67,9 +67,10 @@ done
 runs=$(realpath -m "$runs") results=$(realpath -m "$results")
 variants=${only:-$all_variants}
 # the study's runs sample the profile every 10 steps, and its packings come from the fill of
-# t_c/25 settled to 1e-3 sqrt(g d) (the decks' defaults when it was made)
+# t_c/25 settled to 1e-3 sqrt(g d), and its floor is as soft as a grain (the decks' defaults
+# when it was made)
 study_fill=(--var fill_dt_frac=25 --var settle_tol=1e-3 --var cut_tol=1e-2)
-base=(--scene half --np "$np" --var dt_frac=12.5 --var profile_nevery=10 "${study_fill[@]}")
+base=(--scene half --np "$np" --var dt_frac=12.5 --var profile_nevery=10 --var floor_k=0 "${study_fill[@]}")
 
 # the reference packing (seed 4711), shared by the variants that change only the shear
 ref_packing() { "$root/inputs/run-scene" "${base[@]}" --var seed=4711 --fill-only --out "$runs/ref-s4711"; }

@@ -99,7 +99,7 @@ double lowest_centre(const LmpRun &run)
 
 TEST(FloorBackstop, WithoutItTheSweptGrainIsPressedThroughTheFloor)
 {
-  const auto run = sweep("no-backstop", "");
+  const auto run = sweep("no-backstop", "", "-var floor_k 0");
   EXPECT_NE(run.exit_code, 0);
   EXPECT_TRUE(run.contains("Lost atoms")) << run.output;
 }
@@ -108,7 +108,7 @@ TEST(FloorBackstop, TheDecksBackstopKeepsItAboveTheFloor)
 {
   const auto line = backstop_line();
   ASSERT_FALSE(line.empty());
-  const auto run = sweep("backstop", line);
+  const auto run = sweep("backstop", line, "-var floor_k 0");
   ASSERT_EQ(run.exit_code, 0) << run.output;
   const double amin = value_of(run, "AMIN"); // m
   const double low = lowest_centre(run);
@@ -117,12 +117,12 @@ TEST(FloorBackstop, TheDecksBackstopKeepsItAboveTheFloor)
   EXPECT_LT(low, 0.2 * amin);
 }
 
-// The deck's floor_k knob: a floor of 5000 N/m (50 k1) holds the wedged grain by itself, with
-// its centre above half its radius (measured: 0.8 a_min), where the default floor (k1) lets it
-// through (the first test); 2 kp = 1000 N/m still lets it sink to 0.3 a_min.
-TEST(FloorBackstop, AStiffFloorHoldsTheSweptGrain)
+// The deck's default floor, 5000 N/m (50 k1), holds the wedged grain by itself, with its centre
+// above half its radius (measured: 0.8 a_min), where a floor as soft as a grain (floor_k 0: k1)
+// lets it through (the first test); 2 kp = 1000 N/m still lets it sink to 0.3 a_min.
+TEST(FloorBackstop, TheDefaultStiffFloorHoldsTheSweptGrain)
 {
-  const auto run = sweep("stiff-floor", "", "-var floor_k 5000");
+  const auto run = sweep("stiff-floor", "");
   ASSERT_EQ(run.exit_code, 0) << run.output;
   const double amin = value_of(run, "AMIN"); // m
   EXPECT_GT(lowest_centre(run), 0.5 * amin);
