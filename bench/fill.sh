@@ -11,7 +11,7 @@
 #   walls    as before, the walls on the grains near them (wall_every 10: the same trajectory)
 #   loose25  walls, settle_tol 3e-3 and cut_tol 3e-2
 #   dt12     walls, dt = t_c/12.5 (the shear's validated step)
-#   loose    dt12 with settle_tol 3e-3 and cut_tol 3e-2
+#   loose    dt12 with settle_tol 3e-3 and cut_tol 3e-2 (the decks' fill before dt4skin)
 #   drag     dt12 with a settling drag of 50/s
 #   damp5    loose with 5 times the contact damping (fill_damping 5)
 #   damp10   loose with 10 times the contact damping
@@ -22,6 +22,8 @@
 #            a typical contact (k2 near k1 + 0.15 (kp - k1), grains of mean size) lasts about 3
 #            times longer, so a typical contact still takes about 15 steps
 #   dt4      loose at dt = t_c/4
+#   dt5skin  dt5 with a neighbour skin of 1 a_min until the cut (drop_skin; 0.3 after it)
+#   dt4skin  dt4 with a neighbour skin of 1 a_min until the cut (the decks' default fill)
 # Each fill runs in.fill on the scene's cell, in DIR/<scene>/<way>-s<seed>/ (DIR default
 # out/bench-fill); a fill whose packing is there is kept, so a second call only fills gaps. The
 # ways alternate, so that a busy machine slows them alike. Per packing its statistics
@@ -45,17 +47,19 @@ done
 report=${report:-$root/bench/results/fill-$scene.txt}
 scale=$(scene_scale "$scene") || exit 2
 mapfile -t mpi < <(mpi_launcher "$np")
-declare -A ways=([before]="-var fill_dt_frac 25 -var wall_every 0 -var settle_tol 1e-3 -var cut_tol 1e-2 -var settle_drag 0 -var fill_damping 1 -var drop_time 1.5 -var fill_excess 1.25"
-  [walls]="-var fill_dt_frac 25 -var wall_every 10 -var settle_tol 1e-3 -var cut_tol 1e-2 -var settle_drag 0 -var fill_damping 1 -var drop_time 1.5 -var fill_excess 1.25"
-  [loose25]="-var fill_dt_frac 25 -var wall_every 10 -var settle_tol 3e-3 -var cut_tol 3e-2 -var settle_drag 0 -var fill_damping 1 -var drop_time 1.5 -var fill_excess 1.25"
-  [dt12]="-var fill_dt_frac 12.5 -var wall_every 10 -var settle_tol 1e-3 -var cut_tol 1e-2 -var settle_drag 0 -var fill_damping 1 -var drop_time 1.5 -var fill_excess 1.25"
-  [loose]="-var fill_dt_frac 12.5 -var wall_every 10 -var settle_tol 3e-3 -var cut_tol 3e-2 -var settle_drag 0 -var fill_damping 1 -var drop_time 1.5 -var fill_excess 1.25"
-  [drag]="-var fill_dt_frac 12.5 -var wall_every 10 -var settle_tol 1e-3 -var cut_tol 1e-2 -var settle_drag 50 -var fill_damping 1 -var drop_time 1.5 -var fill_excess 1.25"
-  [damp5]="-var fill_dt_frac 12.5 -var wall_every 10 -var settle_tol 3e-3 -var cut_tol 3e-2 -var settle_drag 0 -var fill_damping 5 -var drop_time 1.5 -var fill_excess 1.25"
-  [damp10]="-var fill_dt_frac 12.5 -var wall_every 10 -var settle_tol 3e-3 -var cut_tol 3e-2 -var settle_drag 0 -var fill_damping 10 -var drop_time 1.5 -var fill_excess 1.25"
-  [quick]="-var fill_dt_frac 12.5 -var wall_every 10 -var settle_tol 3e-3 -var cut_tol 3e-2 -var settle_drag 0 -var fill_damping 1 -var drop_time 1 -var fill_excess 1.1"
-  [dt5]="-var fill_dt_frac 5 -var wall_every 10 -var settle_tol 3e-3 -var cut_tol 3e-2 -var settle_drag 0 -var fill_damping 1 -var drop_time 1.5 -var fill_excess 1.25"
-  [dt4]="-var fill_dt_frac 4 -var wall_every 10 -var settle_tol 3e-3 -var cut_tol 3e-2 -var settle_drag 0 -var fill_damping 1 -var drop_time 1.5 -var fill_excess 1.25")
+declare -A ways=([before]="-var fill_dt_frac 25 -var wall_every 0 -var settle_tol 1e-3 -var cut_tol 1e-2 -var settle_drag 0 -var fill_damping 1 -var drop_time 1.5 -var drop_skin 0.3 -var fill_excess 1.25"
+  [walls]="-var fill_dt_frac 25 -var wall_every 10 -var settle_tol 1e-3 -var cut_tol 1e-2 -var settle_drag 0 -var fill_damping 1 -var drop_time 1.5 -var drop_skin 0.3 -var fill_excess 1.25"
+  [loose25]="-var fill_dt_frac 25 -var wall_every 10 -var settle_tol 3e-3 -var cut_tol 3e-2 -var settle_drag 0 -var fill_damping 1 -var drop_time 1.5 -var drop_skin 0.3 -var fill_excess 1.25"
+  [dt12]="-var fill_dt_frac 12.5 -var wall_every 10 -var settle_tol 1e-3 -var cut_tol 1e-2 -var settle_drag 0 -var fill_damping 1 -var drop_time 1.5 -var drop_skin 0.3 -var fill_excess 1.25"
+  [loose]="-var fill_dt_frac 12.5 -var wall_every 10 -var settle_tol 3e-3 -var cut_tol 3e-2 -var settle_drag 0 -var fill_damping 1 -var drop_time 1.5 -var drop_skin 0.3 -var fill_excess 1.25"
+  [drag]="-var fill_dt_frac 12.5 -var wall_every 10 -var settle_tol 1e-3 -var cut_tol 1e-2 -var settle_drag 50 -var fill_damping 1 -var drop_time 1.5 -var drop_skin 0.3 -var fill_excess 1.25"
+  [damp5]="-var fill_dt_frac 12.5 -var wall_every 10 -var settle_tol 3e-3 -var cut_tol 3e-2 -var settle_drag 0 -var fill_damping 5 -var drop_time 1.5 -var drop_skin 0.3 -var fill_excess 1.25"
+  [damp10]="-var fill_dt_frac 12.5 -var wall_every 10 -var settle_tol 3e-3 -var cut_tol 3e-2 -var settle_drag 0 -var fill_damping 10 -var drop_time 1.5 -var drop_skin 0.3 -var fill_excess 1.25"
+  [quick]="-var fill_dt_frac 12.5 -var wall_every 10 -var settle_tol 3e-3 -var cut_tol 3e-2 -var settle_drag 0 -var fill_damping 1 -var drop_time 1 -var drop_skin 0.3 -var fill_excess 1.1"
+  [dt5]="-var fill_dt_frac 5 -var wall_every 10 -var settle_tol 3e-3 -var cut_tol 3e-2 -var settle_drag 0 -var fill_damping 1 -var drop_time 1.5 -var drop_skin 0.3 -var fill_excess 1.25"
+  [dt4]="-var fill_dt_frac 4 -var wall_every 10 -var settle_tol 3e-3 -var cut_tol 3e-2 -var settle_drag 0 -var fill_damping 1 -var drop_time 1.5 -var drop_skin 0.3 -var fill_excess 1.25"
+  [dt5skin]="-var fill_dt_frac 5 -var wall_every 10 -var settle_tol 3e-3 -var cut_tol 3e-2 -var settle_drag 0 -var fill_damping 1 -var drop_time 1.5 -var fill_excess 1.25 -var drop_skin 1"
+  [dt4skin]="-var fill_dt_frac 4 -var wall_every 10 -var settle_tol 3e-3 -var cut_tol 3e-2 -var settle_drag 0 -var fill_damping 1 -var drop_time 1.5 -var fill_excess 1.25 -var drop_skin 1")
 for way in "${order[@]}"; do
   [[ -n ${ways[$way]+set} ]] || { echo "fill: unknown way '$way' (${!ways[*]})" >&2; exit 2; }
 done

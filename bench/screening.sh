@@ -69,7 +69,7 @@ variants=${only:-$all_variants}
 # the study's runs sample the profile every 10 steps, and its packings come from the fill of
 # t_c/25 settled to 1e-3 sqrt(g d), and its floor is as soft as a grain (the decks' defaults
 # when it was made)
-study_fill=(--var fill_dt_frac=25 --var settle_tol=1e-3 --var cut_tol=1e-2)
+study_fill=(--var fill_dt_frac=25 --var drop_skin=0.3 --var settle_tol=1e-3 --var cut_tol=1e-2)
 base=(--scene half --np "$np" --var dt_frac=12.5 --var profile_nevery=10 --var floor_k=0 "${study_fill[@]}")
 
 # the reference packing (seed 4711), shared by the variants that change only the shear
@@ -93,7 +93,7 @@ knobs() {
     stiff-floor) echo "--packing $(ref_packing) --var floor_k=5000" ;;
     base-floor-s*) echo "--var seed=${1#base-floor-s}" ;; # the ref-s* run itself, analysed differently
     range-s*) echo "--var seed=${1#range-s}" ;;
-    fill-s*) echo "--var seed=${1#fill-s} --var fill_dt_frac=12.5 --var settle_tol=3e-3 --var cut_tol=3e-2" ;;
+    fill-s*) echo "--var seed=${1#fill-s} --var fill_dt_frac=12.5 --var drop_skin=0.3 --var settle_tol=3e-3 --var cut_tol=3e-2" ;;
     *) echo "screening: unknown variant '$1' (--list)" >&2; return 2 ;;
   esac
 }

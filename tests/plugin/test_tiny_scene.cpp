@@ -360,6 +360,7 @@ TEST(SceneDecks, BadKnobsStopBeforeRunning)
       {"bad-fill-dt", "-var fill_dt_frac 0.5", "fill_dt_frac = 0.5 must be > 1"},
       {"bad-fill-damping", "-var fill_damping -2", "fill_damping = -2 must be > 0"},
       {"bad-drop", "-var drop_time 0", "drop_time = 0 must be > 0"},
+      {"bad-drop-skin", "-var drop_skin -1", "drop_skin = -1 must be > 0"},
       {"bad-excess", "-var fill_excess 0.9", "fill_excess = 0.9 must be > 1"},
       {"bad-settle-tol", "-var settle_tol 0", "settle_tol = 0 must be > 0"},
       {"bad-cut-tol", "-var cut_tol 1e-4", "cut_tol = 1e-4 must be >= settle_tol"},
