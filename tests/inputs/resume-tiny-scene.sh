@@ -87,7 +87,7 @@ echo "# changed" >>"$decks/cut-to-count.lmp"
 # the run's parameter file says what ran
 params=$work/pk/tiny/kc0/parameters.txt
 for line in law.normal_model=luding/fn law.tangential=viscous law.mu=0.02 law.kp_N_per_m=500 \
-  law.kt_N_per_m=none; do
+  law.kt_N_per_m=none cell.floor_stiffness_N_per_m=5000; do
   grep -qx "$line" "$params" || fail "parameters.txt has no line $line: $(cat "$params")"
 done
 grep -q '^grains.mobile=[1-9][0-9]*$' "$params" || fail "parameters.txt: no mobile grain count"
