@@ -20,8 +20,9 @@ CLI::App *add_floor_command(CLI::App &app, FloorArgs &args)
 {
   auto *cmd = app.add_subcommand(
       "floor", "Mobile grains pressed into the smooth floor, per particle snapshot: how many sink "
-               "deeper than the threshold, the deepest (overlap / radius), and how far from the "
-               "split they lie");
+               "deeper than the threshold, the deepest (overlap / radius), how far from the "
+               "split they lie; the fastest mobile grain and where it is; the free floor between "
+               "the bottom's resting and rotating glued grains at the split");
   cmd->add_option("--run", args.runs, "Run folder or snapshot file (.h5); one or more")->required();
   cmd->add_option("--threshold", args.threshold_over_radius,
                   "A grain counts as sunk past this floor overlap over its radius")
@@ -40,20 +41,24 @@ int run_floor(const FloorArgs &args)
     width = std::max(width, name.size());
     names.push_back(name);
   }
-  std::string table = fmt::format("{:<{}} {:>8} {:>7} {:>9} {:>14} {:>12}\n", "run", width, "step",
-                                  "n_sunk", "deepest", "r_min-Rs_mm", "r_max-Rs_mm");
+  std::string table =
+      fmt::format("{:<{}} {:>8} {:>7} {:>9} {:>14} {:>12} {:>10} {:>11} {:>10} {:>12}\n", "run",
+                  width, "step", "n_sunk", "deepest", "r_min-Rs_mm", "r_max-Rs_mm", "vmax_m/s",
+                  "at_r-Rs_mm", "at_z_mm", "split_gap_mm");
   for (std::size_t k = 0; k < args.runs.size(); ++k) {
     const auto info = splitbottom::read_run_info(args.runs[k]);
     const splitbottom::RunSnapshots snapshots(args.runs[k]);
     for (const auto step : snapshots.particle_steps()) {
       const auto s = splitbottom::floor_squeeze(snapshots.particles(step), info.cell.split_radius_m,
                                                 args.threshold_over_radius);
-      auto mm = [](const std::optional<double> &v) {
-        return v ? fmt::format("{:.1f}", 1e3 * *v) : std::string("-");
+      auto mm = [](const std::optional<double> &v, int digits = 1) {
+        return v ? fmt::format("{:.{}f}", 1e3 * *v, digits) : std::string("-");
       };
-      table += fmt::format("{:<{}} {:>8} {:>7} {:>9.3f} {:>14} {:>12}\n", names[k], width,
-                           s.timestep, s.sunk, s.deepest_overlap_over_radius,
-                           mm(s.r_min_minus_split_m), mm(s.r_max_minus_split_m));
+      table += fmt::format("{:<{}} {:>8} {:>7} {:>9.3f} {:>14} {:>12} {:>10.3f} {:>11} {:>10} "
+                           "{:>12}\n",
+                           names[k], width, s.timestep, s.sunk, s.deepest_overlap_over_radius,
+                           mm(s.r_min_minus_split_m), mm(s.r_max_minus_split_m), s.fastest_m_per_s,
+                           mm(s.fastest_r_minus_split_m), mm(s.fastest_z_m), mm(s.split_gap_m, 2));
     }
   }
   fmt::print("{}", table);

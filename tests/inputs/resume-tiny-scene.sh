@@ -83,6 +83,9 @@ echo "# changed" >>"$decks/timestep.lmp"
 pk_after=$(pk "$copy/inputs/run-scene")
 echo "# changed" >>"$decks/cut-to-count.lmp"
 [[ $(pk "$copy/inputs/run-scene") != "$pk_after" ]] || fail "a changed cut-to-count.lmp keeps the packing's key"
+pk_after=$(pk "$copy/inputs/run-scene")
+echo "# changed" >>"$decks/glue.lmp"
+[[ $(pk "$copy/inputs/run-scene") != "$pk_after" ]] || fail "a changed glue.lmp keeps the packing's key"
 [[ ! -e $work/keys ]] || fail "--partial-path or --packing-path wrote something"
 # the run's parameter file says what ran
 params=$work/pk/tiny/kc0/parameters.txt

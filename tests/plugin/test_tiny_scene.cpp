@@ -365,6 +365,9 @@ TEST(SceneDecks, BadKnobsStopBeforeRunning)
       {"bad-settle-tol", "-var settle_tol 0", "settle_tol = 0 must be > 0"},
       {"bad-cut-tol", "-var cut_tol 1e-4", "cut_tol = 1e-4 must be >= settle_tol"},
       {"bad-fill-walls", "-var wall_every 2.5", "wall_every = 2.5 must be a whole number >= 0"},
+      {"bad-glue-gap", "-var glue_gap 0", "glue_gap = 0 must be > 0"},
+      {"bad-split-gap", "-var split_gap -1", "split_gap = -1 must be >= 0"},
+      {"wide-split-gap", "-var scale 0.25 -var split_gap 3", "split_gap = 3 leaves less than"},
       {"bad-depth", "-var H0 0.05", "deep_ok 1"},
   };
   for (const auto &[name, knobs, message] : cases) {
@@ -469,4 +472,92 @@ print "KEPT $(count(free,kept)) BELOW $(count(free,lower)) GLUED $(count(all)-co
   const auto too_many = cut("cut-too-many", 3000);
   EXPECT_NE(too_many.exit_code, 0);
   EXPECT_TRUE(too_many.contains("n_mobile = 3000 exceeds the")) << too_many.output;
+}
+
+// in.reglue glues the fixture's packing again by glue.lmp's rule: with split_gap = 0 exactly as the
+// fill did; with split_gap = 1 a strip of floor one largest diameter wide stays free at Rs, and
+// only the bottom grains that reach into it are let go; no grain moves. A packing of another scale
+// stops with an error naming it, and writes nothing.
+TEST(SceneDecks, ReglueLeavesTheFloorFreeAtTheSplit)
+{
+  const fs::path packing = fixture_packing();
+  ASSERT_FALSE(packing.empty()) << "no packing of the fixture";
+  const std::string env = "LAMMPS_PLUGIN_PATH=" SPLITBOTTOM_PLUGIN_DIR;
+  auto reglue = [&](const std::string &name, const std::string &knobs) {
+    return run_lmp(name, "include " + decks + "/in.reglue\n", 1, env,
+                   "-var deckdir " + decks + " -var packing_in '" + packing.string() +
+                       "' -var packing rg.restart " + knobs);
+  };
+  // id -> {type, r, z, radius} of a packing, and the cell's a_max and Rs
+  struct Row {
+    int type;
+    double r, z, radius, x, y;
+  };
+  double amax = 0, Rs = 0;
+  auto read =
+      [&](const std::string &name, const fs::path &restart) {
+        const auto run = run_lmp(name, "include " + decks + R"deck(/parameters.lmp
+read_restart )deck" + restart.string() + R"deck(
+print "CELL ${amax} ${Rs}"
+write_dump all custom atoms.dump id type x y z radius modify format float %.17g
+)deck",
+                                 1, env, "-var deckdir " + decks + " -var scale 0.25");
+        EXPECT_EQ(run.exit_code, 0) << run.output;
+        std::smatch m;
+        EXPECT_TRUE(std::regex_search(run.output, m, std::regex(R"(CELL (\S+) (\S+))")))
+            << run.output;
+        amax = std::stod(m[1]);
+        Rs = std::stod(m[2]);
+        std::map<int, Row> rows;
+        for (const auto &c : last_dump_frame(run.dir / "atoms.dump"))
+          rows[static_cast<int>(c[0])] = {
+              static_cast<int>(c[1]), std::hypot(c[2], c[3]), c[4], c[5], c[2], c[3]};
+        return rows;
+      };
+  auto glued = [](const std::string &output, const std::string &what) {
+    std::smatch m;
+    EXPECT_TRUE(
+        std::regex_search(output, m, std::regex(what + R"(: static (\d+), rotating (\d+))")))
+        << output;
+    return std::make_pair(std::stoi(m[1]), std::stoi(m[2]));
+  };
+
+  const auto same = reglue("reglue-0", "-var scale 0.25 -var split_gap 0");
+  ASSERT_EQ(same.exit_code, 0) << same.output;
+  EXPECT_EQ(glued(same.output, "BEFORE"), glued(same.output, "GLUED"));
+  const auto strip = reglue("reglue-1", "-var scale 0.25 -var split_gap 1");
+  ASSERT_EQ(strip.exit_code, 0) << strip.output;
+
+  const auto before = read("reglue-read-fill", packing);
+  const auto rows0 = read("reglue-read-0", same.dir / "rg.restart");
+  const auto rows1 = read("reglue-read-1", strip.dir / "rg.restart");
+  ASSERT_GT(before.size(), 1000u);
+  ASSERT_EQ(rows0.size(), before.size());
+  ASSERT_EQ(rows1.size(), before.size());
+  double static_outer = -1, rotating_inner = 1;
+  int freed = 0;
+  for (const auto &[id, g] : before) {
+    const Row &a = rows0.at(id), &b = rows1.at(id);
+    EXPECT_EQ(a.type, g.type) << "grain " << id << ": split_gap 0 is the fill's rule";
+    EXPECT_TRUE(b.x == g.x && b.y == g.y && b.z == g.z) << "grain " << id << " moved";
+    if (b.type != g.type) {
+      // let go only if mobile now, on the bottom and reaching into the strip
+      EXPECT_EQ(b.type, 1) << "grain " << id;
+      EXPECT_LT(std::fabs(g.r - Rs) - g.radius, amax) << "grain " << id;
+      EXPECT_LT(g.z, 2 * g.radius) << "grain " << id;
+      ++freed;
+    }
+    if (b.z < 2 * b.radius && b.type == 2) static_outer = std::max(static_outer, b.r + b.radius);
+    if (b.z < 2 * b.radius && b.type == 3)
+      rotating_inner = std::min(rotating_inner, b.r - b.radius);
+  }
+  EXPECT_GT(freed, 20);
+  EXPECT_GE(rotating_inner - static_outer, 2 * amax * (1 - 1e-12)) << "the free floor at Rs";
+  EXPECT_LT(rotating_inner - static_outer, 2 * amax + 2 * 2 * amax) << "more let go than needed";
+
+  const auto other_scale = reglue("reglue-scale", "-var scale 0.5");
+  EXPECT_NE(other_scale.exit_code, 0);
+  EXPECT_TRUE(other_scale.contains("grain centres lie outside the ring")) << other_scale.output;
+  EXPECT_FALSE(fs::exists(other_scale.dir / "rg.restart"));
+  EXPECT_FALSE(fs::exists(other_scale.dir / "rg.restart.part"));
 }
