@@ -475,9 +475,9 @@ print "KEPT $(count(free,kept)) BELOW $(count(free,lower)) GLUED $(count(all)-co
 }
 
 // in.reglue glues the fixture's packing again by glue.lmp's rule: with split_gap = 0 exactly as the
-// fill did; with split_gap = 1 a strip of floor one largest diameter wide stays free at Rs, and
-// only the bottom grains that reach into it are let go; no grain moves. A packing of another scale
-// stops with an error naming it, and writes nothing.
+// fill did, the contacts' histories kept (the same forces); with split_gap = 1 a strip of floor one
+// largest diameter wide stays free at Rs, and only the bottom grains that reach into it are let go;
+// no grain moves. A packing of another scale stops with an error naming it, and writes nothing.
 TEST(SceneDecks, ReglueLeavesTheFloorFreeAtTheSplit)
 {
   const fs::path packing = fixture_packing();
@@ -491,29 +491,32 @@ TEST(SceneDecks, ReglueLeavesTheFloorFreeAtTheSplit)
   // id -> {type, r, z, radius} of a packing, and the cell's a_max and Rs
   struct Row {
     int type;
-    double r, z, radius, x, y;
+    double r, z, radius, x, y, fx, fy, fz;
   };
   double amax = 0, Rs = 0;
-  auto read =
-      [&](const std::string &name, const fs::path &restart) {
-        const auto run = run_lmp(name, "include " + decks + R"deck(/parameters.lmp
-read_restart )deck" + restart.string() + R"deck(
+  auto read = [&](const std::string &name, const fs::path &restart) {
+    const auto run = run_lmp(name,
+                             "include " + decks + R"deck(/parameters.lmp
+read_restart )deck" + restart.string() +
+                                 R"deck(
 print "CELL ${amax} ${Rs}"
-write_dump all custom atoms.dump id type x y z radius modify format float %.17g
+comm_modify vel yes
+neighbor 0.0002 bin
+run 0 post no
+write_dump all custom atoms.dump id type x y z radius fx fy fz modify format float %.17g
 )deck",
-                                 1, env, "-var deckdir " + decks + " -var scale 0.25");
-        EXPECT_EQ(run.exit_code, 0) << run.output;
-        std::smatch m;
-        EXPECT_TRUE(std::regex_search(run.output, m, std::regex(R"(CELL (\S+) (\S+))")))
-            << run.output;
-        amax = std::stod(m[1]);
-        Rs = std::stod(m[2]);
-        std::map<int, Row> rows;
-        for (const auto &c : last_dump_frame(run.dir / "atoms.dump"))
-          rows[static_cast<int>(c[0])] = {
-              static_cast<int>(c[1]), std::hypot(c[2], c[3]), c[4], c[5], c[2], c[3]};
-        return rows;
-      };
+                             1, env, "-var deckdir " + decks + " -var scale 0.25");
+    EXPECT_EQ(run.exit_code, 0) << run.output;
+    std::smatch m;
+    EXPECT_TRUE(std::regex_search(run.output, m, std::regex(R"(CELL (\S+) (\S+))"))) << run.output;
+    amax = std::stod(m[1]);
+    Rs = std::stod(m[2]);
+    std::map<int, Row> rows;
+    for (const auto &c : last_dump_frame(run.dir / "atoms.dump"))
+      rows[static_cast<int>(c[0])] = {
+          static_cast<int>(c[1]), std::hypot(c[2], c[3]), c[4], c[5], c[2], c[3], c[6], c[7], c[8]};
+    return rows;
+  };
   auto glued = [](const std::string &output, const std::string &what) {
     std::smatch m;
     EXPECT_TRUE(
@@ -539,6 +542,8 @@ write_dump all custom atoms.dump id type x y z radius modify format float %.17g
   for (const auto &[id, g] : before) {
     const Row &a = rows0.at(id), &b = rows1.at(id);
     EXPECT_EQ(a.type, g.type) << "grain " << id << ": split_gap 0 is the fill's rule";
+    // the contacts' histories came along: the same forces as on the fill's packing
+    EXPECT_TRUE(a.fx == g.fx && a.fy == g.fy && a.fz == g.fz) << "grain " << id << ": its force";
     EXPECT_TRUE(b.x == g.x && b.y == g.y && b.z == g.z) << "grain " << id << " moved";
     if (b.type != g.type) {
       // let go only if mobile now, on the bottom and reaching into the strip
