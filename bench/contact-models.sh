@@ -2,6 +2,7 @@
 # Cost of the contact models on one settled packing, as ratios measured side by side.
 #
 #   bench/contact-models.sh [--np N] [--steps N] [--rounds N] [--out DIR]
+#   bench/contact-models.sh --ab "old=DIR new=DIR" [--np N] [--steps N] [--rounds N]
 #
 # The packing is held still (no integrator): every model evaluates the same contacts each step,
 # with its history updated, so the pair time per atom-step compares the force kernels alone.
@@ -10,16 +11,29 @@
 # luding: the plugin's specialised kernel (default) and pair granular's generic path (fast no);
 # paper: luding/fn with kp = 500 and a viscous tangential force (the decks' default set), both ways;
 # gran_hooke_history: LAMMPS's classic granular pair style.
+# --ab: two (or more) builds of the plugin (DIR holds a ludingplugin.so, e.g. a build's plugins/)
+# side by side, each with the specialised kernel on the default set (paper_kc50) and the spring
+# set (luding_kc50), against gran/hooke/history; writes contact-models-ab-np<N>.txt.
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 root=$(cd "$here/.." && pwd)
-np=1; steps=1000; rounds=3; out=$root/out/bench
+np=1; steps=1000; rounds=3; out=$root/out/bench; ab=""
 while [[ $# -gt 0 ]]; do
   case $1 in
     --np) np=$2; shift 2 ;; --steps) steps=$2; shift 2 ;; --rounds) rounds=$2; shift 2 ;;
-    --out) out=$2; shift 2 ;; *) echo "unknown argument $1" >&2; exit 2 ;;
+    --out) out=$2; shift 2 ;; --ab) ab=$2; shift 2 ;;
+    *) echo "unknown argument $1" >&2; exit 2 ;;
   esac
 done
+declare -A plugin_dir=()
+ab_labels=()
+for p in $ab; do
+  [[ $p == *=* && -f ${p#*=}/ludingplugin.so ]] ||
+    { echo "contact-models: --ab '$p' is not LABEL=DIR with DIR/ludingplugin.so" >&2; exit 2; }
+  ab_labels+=("${p%%=*}")
+  plugin_dir[${p%%=*}]=$(cd "${p#*=}" && pwd)
+done
+[[ -z $ab || ${#ab_labels[@]} -ge 2 ]] || { echo "contact-models: --ab wants two builds or more" >&2; exit 2; }
 source "$root/tools/toolchain.sh"
 need_lmp
 need_sbtool
@@ -55,6 +69,18 @@ declare -A models=(
 )
 order=(hooke gran_hooke_history luding_kc0_generic luding_kc0 luding_kc50_generic luding_kc50
   paper_kc50_generic paper_kc50 jkr)
+reference=hooke
+if [[ -n $ab ]]; then
+  # MODEL@LABEL: that model with that build's plugin
+  order=(gran_hooke_history)
+  for l in "${ab_labels[@]}"; do
+    for m in paper_kc50 luding_kc50; do
+      models[$m@$l]=${models[$m]}
+      order+=("$m@$l")
+    done
+  done
+  reference=gran_hooke_history
+fi
 
 run_model() { # name spec round
   cat >"$out/in.bench" <<DECK
@@ -74,7 +100,9 @@ thermo 0
 run 10
 run $steps
 DECK
-  (cd "$out" && "${mpi[@]}" "$LMP" -nocite -log "log.$1.$3" -in in.bench >/dev/null)
+  local plugins=$LAMMPS_PLUGIN_PATH
+  [[ $1 != *@* ]] || plugins=${plugin_dir[${1#*@}]}
+  (cd "$out" && LAMMPS_PLUGIN_PATH=$plugins "${mpi[@]}" "$LMP" -nocite -log "log.$1.$3" -in in.bench >/dev/null)
 }
 
 logs=()
@@ -85,9 +113,15 @@ for ((r = 1; r <= rounds; r++)); do
   done
 done
 mkdir -p "$here/results"
+result=$here/results/contact-models-np$np.txt
+command="bench/contact-models.sh --np $np --steps $steps --rounds $rounds"
+if [[ -n $ab ]]; then
+  result=$here/results/contact-models-ab-np$np.txt
+  command+=" --ab \"$(for l in "${ab_labels[@]}"; do printf '%s=<%s build> ' "$l" "$l"; done | sed 's/ $//')\""
+fi
 {
   echo "# contact model cost on a settled packing, $np rank(s), $steps steps, $rounds interleaved"
   echo "# rounds: the pair time of the last run (sbtool timing --section Pair)"
-  echo "# command: bench/contact-models.sh --np $np --steps $steps --rounds $rounds"
-  "$SBTOOL" timing --section Pair --reference hooke "${logs[@]}"
-} | tee "$here/results/contact-models-np$np.txt"
+  echo "# command: $command"
+  "$SBTOOL" timing --section Pair --reference "$reference" "${logs[@]}"
+} | tee "$result"

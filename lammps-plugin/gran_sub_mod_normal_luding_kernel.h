@@ -57,8 +57,9 @@ namespace Granular_NS {
       return std::fabs(friction_from_adhesive_limit ? fn_total + kc * delta : fn_total);
     }
 
-    // delta* = kp / (kp - k1) phi_f a12: overlap at which k2 reaches kp
-    double plastic_limit(double a12) const { return kp / (kp - k1) * phi_f * a12; }
+    // delta* / a12 = kp / (kp - k1) phi_f, and delta* = that a12: overlap at which k2 reaches kp
+    double plastic_fraction() const { return kp / (kp - k1) * phi_f; }
+    double plastic_limit(double a12) const { return plastic_fraction() * a12; }
 
     // k2(dm) = k1 + (kp - k1) min(dm, delta*) / delta*
     double k2(double dmax, double dstar) const
@@ -76,7 +77,12 @@ namespace Granular_NS {
 
     State evaluate(double delta, double dmax, double a12) const
     {
-      const double dstar = plastic_limit(a12);
+      return evaluate(delta, dmax, a12, plastic_limit(a12));
+    }
+
+    // the same, with delta* = plastic_limit(a12) given (a kernel that keeps plastic_fraction())
+    State evaluate(double delta, double dmax, double a12, double dstar) const
+    {
       if (delta >= dmax) dmax = delta;
 
       // limit branch: f = kp (delta - phi_f a12), reversible

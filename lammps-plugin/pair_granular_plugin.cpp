@@ -184,6 +184,7 @@ bool PairGranularPlugin::setup_fast_path()
         return false;
       FastCoeffs &c = fast_coeffs[i * (n + 1) + j];
       c.law = normal->get_law();
+      c.plastic_fraction = c.law.plastic_fraction();
       c.damp = normal->get_damp();
       c.tangential_history = tangential == "linear_history" ? 1 : 0;
       (c.tangential_history ? spring : viscous) = true;
@@ -219,12 +220,13 @@ bool PairGranularPlugin::setup_fast_path()
      velocity);
    - two passes per atom: the overlap test over all neighbours first (no force
      arithmetic, so its branch costs little), then the forces of the touching
-     pairs only;
+     pairs only, from the separation the first pass found (the same numbers);
    - a pair that was not touching keeps its (zero) history: fix neigh/history
      zeroes the history of every new pair, and only touching pairs write it;
    - atom i's force and torque stay in locals over its neighbours (added to
      in the same order, so the sums are the same);
-   - the per-type-pair coefficients are flattened and looked up once per pair.
+   - the per-type-pair coefficients are flattened and looked up once per pair,
+     with delta* / a12 of the law among them (a division less per contact).
 ------------------------------------------------------------------------- */
 
 void PairGranularPlugin::compute_fast(int eflag, int vflag)
@@ -289,14 +291,15 @@ void PairGranularPlugin::compute_fast(int eflag, int vflag)
 
     // pass 1: which neighbours touch i
     if ((int) fast_touching.size() < jnum) fast_touching.resize(jnum);
-    int *touching = fast_touching.data();
+    FastTouch *touching = fast_touching.data();
     int ntouching = 0;
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
       const double *xj = geo[j].x;
       const double dx = xi[0] - xj[0], dy = xi[1] - xj[1], dz = xi[2] - xj[2];
       const double radsum = radi + geo[j].radius;
-      const int contact = (dx * dx + dy * dy + dz * dz) < radsum * radsum;
+      const double rsq = dx * dx + dy * dy + dz * dz;
+      const int contact = rsq < radsum * radsum;
       // what pass 2 reads of j: requested now, so that the misses of all neighbours overlap
       __builtin_prefetch(&mot[j], 1);
       __builtin_prefetch(reinterpret_cast<const char *>(&mot[j]) + sizeof(FastMotion) - 1, 1);
@@ -305,13 +308,14 @@ void PairGranularPlugin::compute_fast(int eflag, int vflag)
         double *history = &allhistory[size_hist * jj];
         for (int k = 0; k < size_hist; k++) history[k] = 0.0;
       }
-      touching[ntouching] = jj;
+      touching[ntouching] = {{dx, dy, dz}, rsq, jj};
       ntouching += contact;
     }
 
     // pass 2: the forces of the touching pairs
     for (int n = 0; n < ntouching; n++) {
-      const int jj = touching[n];
+      const FastTouch &tn = touching[n];
+      const int jj = tn.jj;
       int j = jlist[jj];
       const double factor_lj = special_lj[sbmask(j)];
       j &= NEIGHMASK;
@@ -320,9 +324,8 @@ void PairGranularPlugin::compute_fast(int eflag, int vflag)
 
       double *history = &allhistory[size_hist * jj];
       FastMotion &mj = mot[j];
-      double dx[3];
-      sub3(xi, geo[j].x, dx);
-      const double rsq = lensq3(dx);
+      const double *dx = tn.dx;
+      const double rsq = tn.rsq;
       const double radj = geo[j].radius;
       const double radsum = radi + radj;
       const FastCoeffs &c = ci[type[j]];
@@ -344,7 +347,8 @@ void PairGranularPlugin::compute_fast(int eflag, int vflag)
 
       // normal force: luding + damping velocity
       double *hn = &history[c.normal_index];
-      const LudingLaw::State s = c.law.evaluate(delta, hn[0], 2.0 * Reff);
+      const double a12 = 2.0 * Reff;
+      const LudingLaw::State s = c.law.evaluate(delta, hn[0], a12, c.plastic_fraction * a12);
       if (history_update) hn[0] = s.dmax;
       const double damp_prefactor = c.damp;
       double Fntot = s.force + (-damp_prefactor * vnnr);

@@ -56,6 +56,7 @@ class PairGranularPlugin : public PairGranular {
   // fast no" keeps the generic path).
   struct FastCoeffs {
     Granular_NS::LudingLaw law;
+    double plastic_fraction;    // law.plastic_fraction(), kept: a division less per contact
     double damp, kt, xt, mu;
     int limit_damping, normal_index, tangential_index;
     int tangential_history;    // 1: linear_history (spring), 0: linear_nohistory (viscous)
@@ -63,7 +64,12 @@ class PairGranularPlugin : public PairGranular {
   int fast_allowed;                       // user setting
   int fast_state;                         // -1: not yet decided for this run, 0: generic, 1: fast
   std::vector<FastCoeffs> fast_coeffs;    // per type pair, (ntypes+1)^2
-  std::vector<int> fast_touching;         // scratch: the touching neighbours of one atom
+  // scratch: the touching neighbours of one atom, with the separation pass 1 found for each
+  struct FastTouch {
+    double dx[3], rsq;
+    int jj;
+  };
+  std::vector<FastTouch> fast_touching;
   // per-atom copies the kernel works on: what the overlap test reads, and what a contact reads
   // (velocities) and writes (force, torque), each packed in one struct
   struct alignas(32) FastGeometry {
