@@ -25,16 +25,10 @@ while [[ $# -gt 0 ]]; do
     *) echo "unknown argument $1" >&2; exit 2 ;;
   esac
 done
-declare -A plugin_dir=()
-ab_labels=()
-for p in $ab; do
-  [[ $p == *=* && -f ${p#*=}/ludingplugin.so ]] ||
-    { echo "contact-models: --ab '$p' is not LABEL=DIR with DIR/ludingplugin.so" >&2; exit 2; }
-  ab_labels+=("${p%%=*}")
-  plugin_dir[${p%%=*}]=$(cd "${p#*=}" && pwd)
-done
-[[ -z $ab || ${#ab_labels[@]} -ge 2 ]] || { echo "contact-models: --ab wants two builds or more" >&2; exit 2; }
+
 source "$root/tools/toolchain.sh"
+build_labels=()
+[[ -z $ab ]] || plugin_builds "contact-models: --ab" "$ab"
 need_lmp
 need_sbtool
 mapfile -t mpi < <(mpi_launcher "$np")
@@ -73,7 +67,7 @@ reference=hooke
 if [[ -n $ab ]]; then
   # MODEL@LABEL: that model with that build's plugin
   order=(gran_hooke_history)
-  for l in "${ab_labels[@]}"; do
+  for l in "${build_labels[@]}"; do
     for m in paper_kc50 luding_kc50; do
       models[$m@$l]=${models[$m]}
       order+=("$m@$l")
@@ -101,7 +95,7 @@ run 10
 run $steps
 DECK
   local plugins=$LAMMPS_PLUGIN_PATH
-  [[ $1 != *@* ]] || plugins=${plugin_dir[${1#*@}]}
+  [[ $1 != *@* ]] || plugins=${build_dir[${1#*@}]}
   (cd "$out" && LAMMPS_PLUGIN_PATH=$plugins "${mpi[@]}" "$LMP" -nocite -log "log.$1.$3" -in in.bench >/dev/null)
 }
 
@@ -117,7 +111,7 @@ result=$here/results/contact-models-np$np.txt
 command="bench/contact-models.sh --np $np --steps $steps --rounds $rounds"
 if [[ -n $ab ]]; then
   result=$here/results/contact-models-ab-np$np.txt
-  command+=" --ab \"$(for l in "${ab_labels[@]}"; do printf '%s=<%s build> ' "$l" "$l"; done | sed 's/ $//')\""
+  command+=" --ab \"$(for l in "${build_labels[@]}"; do printf '%s=<%s build> ' "$l" "$l"; done | sed 's/ $//')\""
 fi
 {
   echo "# contact model cost on a settled packing, $np rank(s), $steps steps, $rounds interleaved"

@@ -23,15 +23,7 @@ while [[ $# -gt 0 ]]; do
     *) echo "plugin-ab: unknown argument '$1'" >&2; exit 2 ;;
   esac
 done
-declare -A dirs=()
-labels=()
-for p in $plugins; do
-  [[ $p == *=* && -f ${p#*=}/ludingplugin.so ]] ||
-    { echo "plugin-ab: '$p' is not LABEL=DIR with DIR/ludingplugin.so" >&2; exit 2; }
-  labels+=("${p%%=*}")
-  dirs[${p%%=*}]=${p#*=}
-done
-[[ ${#labels[@]} -ge 2 ]] || { echo "plugin-ab: --plugins wants two builds or more" >&2; exit 2; }
+plugin_builds "plugin-ab: --plugins" "$plugins"
 end=$(resume_end "$resume" "$angle") ||
   { echo "plugin-ab: --resume '$resume' is not a run's shear.<step>.restart beside its parameters.txt" >&2; exit 2; }
 scale=$(scene_scale "$scene") || exit 2
@@ -39,10 +31,10 @@ work=$root/out/plugin-ab
 mkdir -p "$work"
 logs=()
 for round in $(seq 1 "$rounds"); do
-  for v in "${labels[@]}"; do
+  for v in "${build_labels[@]}"; do
     dir=$work/$scene-np$np-$v-$round
     # the packing is not read when resuming
-    LAMMPS_PLUGIN_PATH=${dirs[$v]} short_shear "$dir" "$np" "$scale" "$resume" "$kc" "$end" \
+    LAMMPS_PLUGIN_PATH=${build_dir[$v]} short_shear "$dir" "$np" "$scale" "$resume" "$kc" "$end" \
       -var resuming 1 -var resume "$resume" ||
       { tail -n 5 "$dir/screen.txt" >&2; echo "plugin-ab: the run with '$v' failed" >&2; exit 1; }
     logs+=(--log "$v=$dir/screen.txt")
@@ -50,6 +42,6 @@ for round in $(seq 1 "$rounds"); do
 done
 report=$root/bench/results/plugin-ab-$scene-np$np.txt
 {
-  echo "# bench/plugin-ab.sh --plugins \"${labels[*]}\" --resume <run>/$(basename "$resume") --scene $scene --kc $kc --angle $angle --rounds $rounds --np $np"
-  "$SBTOOL" timing --reference "${labels[0]}" --breakdown "${logs[@]}"
+  echo "# bench/plugin-ab.sh --plugins \"${build_labels[*]}\" --resume <run>/$(basename "$resume") --scene $scene --kc $kc --angle $angle --rounds $rounds --np $np"
+  "$SBTOOL" timing --reference "${build_labels[0]}" --breakdown "${logs[@]}"
 } | tee "$report"

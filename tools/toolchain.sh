@@ -53,3 +53,19 @@ sbtool_windows() {
   (cd "$root" && "$SBTOOL" windows --run "$(realpath --relative-to="$root" "$run")" \
     --csv "$dir/windows.csv") >"$dir/windows.txt" 2>&1
 }
+
+# plugin_builds WHO "LABEL=DIR ...": the plugin builds a side-by-side benchmark compares (DIR holds
+# a ludingplugin.so, e.g. a build's plugins/). Sets build_labels (in the order given) and
+# build_dir[LABEL] (absolute); stops with status 2 naming a bad one, or with fewer than two.
+plugin_builds() {
+  local who=$1 p
+  build_labels=()
+  declare -gA build_dir=()
+  for p in $2; do
+    [[ $p == *=* && -f ${p#*=}/ludingplugin.so ]] ||
+      { echo "$who: '$p' is not LABEL=DIR with DIR/ludingplugin.so" >&2; exit 2; }
+    build_labels+=("${p%%=*}")
+    build_dir[${p%%=*}]=$(cd "${p#*=}" && pwd)
+  done
+  [[ ${#build_labels[@]} -ge 2 ]] || { echo "$who: wants two plugin builds or more" >&2; exit 2; }
+}
