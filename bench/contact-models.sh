@@ -34,12 +34,7 @@ need_sbtool
 mapfile -t mpi < <(mpi_launcher "$np")
 mkdir -p "$out"
 
-if [[ ! -f $out/packing.data ]]; then
-  echo "making the packing (once)" >&2
-  (cd "$out" && "$LMP" -nocite -log packing.log -in "$here/packing.lmp" -var out packing.data.part \
-    -var deckdir "$root/inputs/split-bottom" >/dev/null)
-  mv "$out/packing.data.part" "$out/packing.data"
-fi
+bench_packing "$out"
 
 # The coefficients come from the decks' parameters.lmp (k1, gamma_n, kt = 2/7 k1, gamma_t/gamma_n,
 # mu), included by the bench deck; only kp and kc are the benchmark's own. \$ escapes them from bash.
@@ -78,18 +73,11 @@ fi
 
 run_model() { # name spec round
   cat >"$out/in.bench" <<DECK
-include $root/inputs/split-bottom/parameters.lmp
-units si
-atom_style sphere
-atom_modify map array
-boundary p p fm
-comm_modify vel yes
-read_data packing.data
+variable deckdir string $root/inputs/split-bottom
+variable data string packing.data
+include $here/held-packing.lmp
 pair_style ${2%%|*}
 pair_coeff ${2#*|}
-neighbor 0.0002 bin
-neigh_modify every 1000000 delay 1000000 check no
-timestep 1.5e-5
 thermo 0
 run 10
 run $steps

@@ -76,12 +76,7 @@ if [[ -z $LIGGGHTS ]]; then
   LIGGGHTS=$(command -v liggghts)
 fi
 
-if [[ ! -f $out/packing.data ]]; then
-  echo "making the packing (once)" >&2
-  (cd "$out" && "$LMP" -nocite -log packing.log -in "$here/packing.lmp" -var out packing.data.part \
-    -var deckdir "$root/inputs/split-bottom" >/dev/null)
-  mv "$out/packing.data.part" "$out/packing.data"
-fi
+bench_packing "$out"
 
 # LIGGGHTS (LAMMPS of 2012) reads atom_style granular: id type diameter density x y z [ix iy iz];
 # Velocities: id vx vy vz wx wy wz, like atom_style sphere. Drop the "# sphere" section comment.
@@ -113,18 +108,11 @@ order=(lammps_hooke lammps_luding liggghts_hooke liggghts_luding)
 
 lammps_deck() {
   cat <<DECK
-include $root/inputs/split-bottom/parameters.lmp
-units si
-atom_style sphere
-atom_modify map array
-boundary p p fm
-comm_modify vel yes
-read_data packing.data
+variable deckdir string $root/inputs/split-bottom
+variable data string packing.data
+include $here/held-packing.lmp
 pair_style granular
 pair_coeff * * $1
-neighbor 0.0002 bin
-neigh_modify every 1000000 delay 1000000 check no
-timestep 1.5e-5
 compute nc all contact/atom
 compute contacts all reduce sum c_nc
 compute fmax all reduce max fx

@@ -5,6 +5,7 @@
 #   LAMMPS_PLUGIN_PATH (exported)   unless already set
 #   mpi_launcher N                  prints the launcher words for N ranks, one per line (none for 1)
 #   sbtool_windows RUN DIR          sbtool windows of a run into DIR/windows.txt and windows.csv
+#   bench_packing DIR               the benchmarks' settled packing, DIR/packing.data, made once
 # Missing programs are reported by need_lmp / need_sbtool, naming what to build.
 build=${SPLITBOTTOM_BUILD_DIR:-$root/build}
 if [[ -f $build/tools.env ]]; then
@@ -68,4 +69,16 @@ plugin_builds() {
     build_dir[${p%%=*}]=$(cd "${p#*=}" && pwd)
   done
   [[ ${#build_labels[@]} -ge 2 ]] || { echo "$who: wants two plugin builds or more" >&2; exit 2; }
+}
+
+# bench_packing DIR: the settled packing that bench/held-packing.lmp holds still, made once by
+# bench/packing.lmp into DIR/packing.data (written aside and moved, so an interrupted one is redone)
+bench_packing() {
+  local dir=$1
+  [[ ! -f $dir/packing.data ]] || return 0
+  need_lmp
+  echo "making the packing (once)" >&2
+  (cd "$dir" && "$LMP" -nocite -log packing.log -in "$root/bench/packing.lmp" -var out packing.data.part \
+    -var deckdir "$root/inputs/split-bottom" >/dev/null)
+  mv "$dir/packing.data.part" "$dir/packing.data"
 }
