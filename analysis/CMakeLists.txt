@@ -28,6 +28,7 @@ add_library(splitbottom_analysis STATIC
   src/fields_report.cpp
   src/filling_height.cpp
   src/floor_squeeze.cpp
+  src/height_response.cpp
   src/force_pdf.cpp
   src/force_report.cpp
   src/force_statistics.cpp

@@ -164,19 +164,32 @@ void read_forces(const fs::path &file, SweepRow &row)
   row.tail_f0 = f0.result();
 }
 
-} // namespace
-
-std::optional<Measured> width_at(const std::vector<BandPoint> &rows, double z_over_H)
+// linear in z/H between the two rows around it; errors of the rows as independent
+std::optional<Measured> interpolate(const std::vector<BandPoint> &rows, double z_over_H,
+                                    Measured BandPoint::*quantity)
 {
   for (std::size_t k = 1; k < rows.size(); ++k) {
     const BandPoint &lo = rows[k - 1], &hi = rows[k];
     if (!(lo.z_over_H <= z_over_H && z_over_H <= hi.z_over_H)) continue;
     const double span = hi.z_over_H - lo.z_over_H;
     const double t = span > 0.0 ? (z_over_H - lo.z_over_H) / span : 0.0;
-    return Measured{(1.0 - t) * lo.W_m.value + t * hi.W_m.value,
-                    std::hypot((1.0 - t) * lo.W_m.error, t * hi.W_m.error)};
+    const Measured &a = lo.*quantity, &b = hi.*quantity;
+    return Measured{(1.0 - t) * a.value + t * b.value,
+                    std::hypot((1.0 - t) * a.error, t * b.error)};
   }
   return std::nullopt;
+}
+
+} // namespace
+
+std::optional<Measured> width_at(const std::vector<BandPoint> &rows, double z_over_H)
+{
+  return interpolate(rows, z_over_H, &BandPoint::W_m);
+}
+
+std::optional<Measured> centre_at(const std::vector<BandPoint> &rows, double z_over_H)
+{
+  return interpolate(rows, z_over_H, &BandPoint::Rc_m);
 }
 
 SweepRow refit_sweep_row(const SweepRow &row, double zmin_over_H, double zmax_over_H)

@@ -271,7 +271,57 @@ Comparison compare_variants(const std::vector<VariantMeasures> &references,
       if (const auto x = c.values[v][m]) xs.push_back(*x);
     c.reference.push_back(scatter_of(xs));
   }
+
+  c.levels = response_levels();
+  for (const auto &v : c.variants)
+    c.responses.push_back(v.rows.size() >= 2
+                              ? height_response(v.rows.front(), v.rows.back(), c.levels)
+                              : std::vector<HeightResponse>{});
+  for (std::size_t l = 0; l < c.levels.size(); ++l) {
+    std::vector<double> ratios, shifts;
+    for (std::size_t v = 0; v < c.n_reference; ++v) {
+      if (c.responses[v].empty()) continue;
+      const auto &r = c.responses[v][l];
+      if (r.width_ratio) ratios.push_back(*r.width_ratio);
+      if (r.centre_shift_m) shifts.push_back(*r.centre_shift_m);
+    }
+    c.reference_width_ratio.push_back(scatter_of(ratios));
+    c.reference_centre_shift_m.push_back(scatter_of(shifts));
+  }
   return c;
+}
+
+std::string height_response_markdown(const Comparison &c)
+{
+  if (std::all_of(c.responses.begin(), c.responses.end(), [](const auto &r) { return r.empty(); }))
+    return {};
+  std::string s = "| z/H | W ratio, references (mean ± sd, n) | Rc shift, references (mm) |";
+  std::string rule = "|---|---|---|";
+  for (const auto &v : c.variants) {
+    s += " " + v.name + ": W ratio / Rc shift (mm) |";
+    rule += "---|";
+  }
+  s += "\n" + rule + "\n";
+  auto spread = [](const Scatter &x, double unit, const char *format) {
+    if (x.n == 0) return std::string("—");
+    return fmt::format(fmt::runtime(format), unit * x.mean, unit * x.sd, x.n);
+  };
+  for (std::size_t l = 0; l < c.levels.size(); ++l) {
+    s += fmt::format("| {:.1f} | {} | {} |", c.levels[l],
+                     spread(c.reference_width_ratio[l], 1.0, "{:.3f} ± {:.3f} ({})"),
+                     spread(c.reference_centre_shift_m[l], 1e3, "{:+.2f} ± {:.2f} ({})"));
+    for (const auto &responses : c.responses) {
+      if (responses.empty()) {
+        s += " — |";
+        continue;
+      }
+      const auto &r = responses[l];
+      s += fmt::format(" {} / {} |", r.width_ratio ? fmt::format("{:.3f}", *r.width_ratio) : "—",
+                       r.centre_shift_m ? fmt::format("{:+.2f}", 1e3 * *r.centre_shift_m) : "—");
+    }
+    s += "\n";
+  }
+  return s;
 }
 
 std::string comparison_markdown(const Comparison &c)

@@ -14,7 +14,7 @@ CLI::App *add_compare_command(CLI::App &app, CompareArgs &args)
   auto *cmd = app.add_subcommand(
       "compare", "Variants of a parameter set against the scatter of independent reference runs: "
                  "beta, gamma, Wtop, Rc and W at the top per kc, and the change of W and Rc "
-                 "between the lowest and the highest kc");
+                 "between the lowest and the highest kc, at the top and per height");
   cmd->add_option("--reference", args.references,
                   "A reference variant: a folder with kc<kc>/ analysis folders "
                   "(bench/analyse-run.sh); two or more, independent packings of one set")
@@ -47,6 +47,8 @@ int run_compare(const CompareArgs &args)
     pairs.emplace_back(p.substr(0, eq), p.substr(eq + 1));
   }
   std::string md = splitbottom::comparison_markdown(c);
+  if (const auto heights = splitbottom::height_response_markdown(c); !heights.empty())
+    md += "\nThe response per height, the highest kc against the lowest:\n\n" + heights;
   if (!args.nulls.empty() && pairs.empty()) throw std::invalid_argument("--null needs --paired");
   if (!pairs.empty()) {
     const auto groups = splitbottom::paired_differences(c, pairs);

@@ -325,3 +325,65 @@ TEST(VariantComparison, PairedDifferencesPoolBySeedStem)
   EXPECT_THROW(splitbottom::paired_differences(c, {{"floor-s3", "ref-s1"}}), std::invalid_argument);
   EXPECT_THROW(splitbottom::paired_differences(c, {{"floor-s1", "ref-s9"}}), std::invalid_argument);
 }
+
+namespace {
+
+// Two kc rows with erf rows on different z/H grids (each run has its own H): at kc = 0 W and Rc
+// linear in z/H, at kc = 100 W `ratio` times as wide and Rc `shift_m` further, up to z/H `top`.
+splitbottom::VariantMeasures layered(const std::string &name, double ratio, double shift_m,
+                                     double top)
+{
+  splitbottom::VariantMeasures v;
+  v.name = name;
+  for (const double kc : {0.0, 100.0}) {
+    splitbottom::SweepRow r;
+    r.kc_N_per_m = kc;
+    const bool cohesive = kc > 0.0;
+    for (double z = cohesive ? 0.07 : 0.05; z <= (cohesive ? top : 0.95) + 1e-9; z += 0.11) {
+      const double W = (5e-3 + 1e-2 * z) * (cohesive ? ratio : 1.0);
+      const double Rc = 0.083 - 6e-3 * z + (cohesive ? shift_m : 0.0);
+      r.rows.push_back({z, {Rc, 1e-4}, {W, 1e-4}});
+    }
+    v.rows.push_back(r);
+  }
+  return v;
+}
+
+} // namespace
+
+TEST(VariantComparison, GivesTheResponsePerHeightAgainstTheReferenceScatter)
+{
+  // linear in z/H on both grids, so the interpolation is exact: the ratio and the shift are the
+  // same at every level both runs reach
+  const auto c = splitbottom::compare_variants(
+      {layered("ref-s1", 1.2, -1e-3, 0.95), layered("ref-s2", 1.1, -2e-3, 0.95)},
+      {layered("split", 1.3, 0.5e-3, 0.75)});
+  ASSERT_EQ(c.levels.size(), 9u);
+  EXPECT_NEAR(c.levels.front(), 0.1, 1e-12);
+  EXPECT_NEAR(c.levels.back(), 0.9, 1e-12);
+  ASSERT_EQ(c.responses.size(), 3u);
+  for (std::size_t l = 0; l < c.levels.size(); ++l) {
+    EXPECT_EQ(c.reference_width_ratio[l].n, 2u);
+    EXPECT_NEAR(c.reference_width_ratio[l].mean, 1.15, 1e-12);
+    EXPECT_NEAR(c.reference_width_ratio[l].sd, std::sqrt(0.005), 1e-12);
+    EXPECT_NEAR(c.reference_centre_shift_m[l].mean, -1.5e-3, 1e-12);
+    const auto &r = c.responses[2][l];
+    if (c.levels[l] <= 0.75) { // the variant's cohesive rows end at z/H 0.73
+      ASSERT_TRUE(r.width_ratio && r.centre_shift_m) << c.levels[l];
+      EXPECT_NEAR(*r.width_ratio, 1.3, 1e-12);
+      EXPECT_NEAR(*r.centre_shift_m, 0.5e-3, 1e-12);
+    }
+  }
+  EXPECT_FALSE(c.responses[2][7].width_ratio); // z/H 0.8: above its rows
+  const auto md = splitbottom::height_response_markdown(c);
+  EXPECT_CONTAINS(md, "| 0.3 | 1.150 ± 0.071 (2) | -1.50 ± 0.71 (2) | 1.200 / -1.00 | "
+                      "1.100 / -2.00 | 1.300 / +0.50 |");
+  EXPECT_CONTAINS(md, "| 0.8 | 1.150 ± 0.071 (2) | -1.50 ± 0.71 (2) | 1.200 / -1.00 | "
+                      "1.100 / -2.00 | — / — |");
+  // variants of one kc have no response, and no table when none has two
+  auto single = layered("one", 1.0, 0.0, 0.95);
+  single.rows.pop_back();
+  EXPECT_EQ(
+      splitbottom::height_response_markdown(splitbottom::compare_variants({single, single}, {})),
+      "");
+}

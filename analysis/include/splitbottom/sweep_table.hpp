@@ -50,6 +50,8 @@ struct ForceLayer {
 // The erf width W [m] at z/H by linear interpolation between the two fitted rows around it (rows
 // sorted bottom to top), its error from theirs as independent; nullopt outside the rows.
 std::optional<Measured> width_at(const std::vector<BandPoint> &rows, double z_over_H);
+// The same for the erf centre Rc [m].
+std::optional<Measured> centre_at(const std::vector<BandPoint> &rows, double z_over_H);
 constexpr double kPaperWidthHeight = 0.6; // z/H of the paper's Wtop above Bo = 1
 
 struct SweepRow {

@@ -6,6 +6,7 @@
 // mean and standard deviation of the same measures over the reference variants (independent
 // packings of one parameter set).
 
+#include "splitbottom/height_response.hpp"
 #include "splitbottom/sweep_table.hpp"
 
 #include <cstddef>
@@ -49,6 +50,12 @@ struct Comparison {
   std::vector<VariantMeasures> variants;  // the references first, then the others
   std::vector<std::vector<std::optional<double>>> values; // [variant][measure]
   std::size_t n_reference = 0;
+  // the same response per height (height_response.hpp, between the lowest and the highest kc):
+  // the levels, each variant's response there (empty for a variant of one kc), and the
+  // references' scatter of the width ratio and the centre shift [m] per level
+  std::vector<double> levels;
+  std::vector<std::vector<HeightResponse>> responses; // [variant][level]
+  std::vector<Scatter> reference_width_ratio, reference_centre_shift_m;
 };
 
 // The references must share their kc values; a variant's kc that the references lack is not
@@ -86,6 +93,10 @@ std::string variant_stem(const std::string &name); // "floor-s4711" -> "floor"
 // value and, for the other variants, its difference from the reference mean in units of the
 // reference standard deviation; the reference row gives mean +- sd (n).
 std::string comparison_markdown(const Comparison &c);
+// Markdown: the response per height, a row per level: the references' width ratio and centre
+// shift (mean +- sd, n), then each variant's "ratio / shift in mm". Empty when no variant has two
+// kc.
+std::string height_response_markdown(const Comparison &c);
 // CSV: variant, parameters, z0_m, reference (yes/no), then the measures.
 std::string comparison_csv(const Comparison &c);
 
