@@ -1,5 +1,7 @@
 #include "splitbottom/paper_table.hpp"
 
+#include "splitbottom/height_response.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -127,6 +129,41 @@ std::string side_by_side_markdown(const std::vector<SweepRow> &ours,
         "| | paper | {:g} | {:g} ± {:g} | {:g} ± {:g} | {:g} | {:g}-{:g} | {:g} | {:g} |\n", p->Bo,
         p->A1.value, p->A1.error, p->A2.value, p->A2.error, p->beta, p->zmin_over_H, p->zmax_over_H,
         1e3 * p->Wtop_m, p->gamma);
+  }
+  return s;
+}
+
+double paper_width(const PaperRow &p, double z_over_H)
+{
+  const auto shape = [&](double x) { return std::pow(1.0 - (1.0 - x) * (1.0 - x), p.gamma); };
+  const double Wtop = p.Bo > 1.0 ? p.Wtop_m / shape(kPaperWidthHeight) : p.Wtop_m;
+  return Wtop * shape(z_over_H);
+}
+
+std::string height_response_side_by_side(const std::vector<SweepRow> &ours,
+                                         const std::vector<PaperRow> &paper)
+{
+  if (ours.size() < 2) return {};
+  const auto [lo, hi] =
+      std::minmax_element(ours.begin(), ours.end(), [](const SweepRow &a, const SweepRow &b) {
+        return a.kc_N_per_m < b.kc_N_per_m;
+      });
+  const PaperRow *p_lo = paper_row_of(paper, lo->kc_N_per_m);
+  const PaperRow *p_hi = paper_row_of(paper, hi->kc_N_per_m);
+  if (!p_lo || !p_hi) return {};
+  std::string s = fmt::format("| z/H | ours: W(kc {0:g}) / W(kc {1:g}) | ours: Rc shift (mm) | "
+                              "paper: W(Bo {2:g}) / W(Bo {3:g}) |\n|---|---|---|---|\n",
+                              hi->kc_N_per_m, lo->kc_N_per_m, p_hi->Bo, p_lo->Bo);
+  for (const auto &r : height_response(*lo, *hi, response_levels())) {
+    const bool fitted = r.z_over_H >= p_hi->zmin_over_H - 1e-9 &&
+                        r.z_over_H <= p_hi->zmax_over_H + 1e-9 &&
+                        r.z_over_H <= p_lo->zmax_over_H + 1e-9;
+    s += fmt::format("| {:.1f} | {} | {} | {} |\n", r.z_over_H,
+                     r.width_ratio ? fmt::format("{:.3f}", *r.width_ratio) : "—",
+                     r.centre_shift_m ? fmt::format("{:+.2f}", 1e3 * *r.centre_shift_m) : "—",
+                     fitted ? fmt::format("{:.3f}", paper_width(*p_hi, r.z_over_H) /
+                                                        paper_width(*p_lo, r.z_over_H))
+                            : "—");
   }
   return s;
 }

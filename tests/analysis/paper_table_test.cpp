@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <sstream>
 #include <stdexcept>
 
@@ -116,3 +117,34 @@ TEST(PaperTable, ANarrowerOutwardBandFailsThem)
 }
 
 } // namespace
+
+TEST(PaperTable, SetsTheResponsePerHeightNextToThePapers)
+{
+  const auto paper = read_paper_table_csv(SPLITBOTTOM_SOURCE_DIR "/bench/paper/table1.csv");
+  // the paper's curves: at Bo = 0 its Ries law, at Bo = 2.85 the one through 16.0 mm at z/H 0.6
+  const PaperRow &p0 = *paper_row_of(paper, 0.0), &p100 = *paper_row_of(paper, 100.0);
+  EXPECT_NEAR(paper_width(p0, 1.0), 0.0117, 1e-15);
+  EXPECT_NEAR(paper_width(p100, 0.6), 0.0160, 1e-15);
+  EXPECT_NEAR(paper_width(p0, 0.2), 0.0117 * std::pow(0.36, 0.507), 1e-15);
+  // ours: W 1.25 times and Rc 2 mm less at every height (linear rows, exact interpolation)
+  std::vector<SweepRow> ours;
+  for (const double kc : {0.0, 100.0}) {
+    SweepRow r = row(kc, kc > 0 ? 2.7 : 0.0, 2.5, 0.5, 0.013, 0.076, 0.012, 0.013);
+    for (double z = 0.05; z < 1.0; z += 0.1)
+      r.rows.push_back({z,
+                        {0.083 - 6e-3 * z - (kc > 0 ? 2e-3 : 0.0), 1e-4},
+                        {(5e-3 + 1e-2 * z) * (kc > 0 ? 1.25 : 1.0), 1e-4}});
+    ours.push_back(r);
+  }
+  const auto md = height_response_side_by_side(ours, paper);
+  EXPECT_CONTAINS(md, "| z/H | ours: W(kc 100) / W(kc 0) | ours: Rc shift (mm) | "
+                      "paper: W(Bo 2.85) / W(Bo 0) |");
+  // 16.0 / (11.7 x 0.84^0.507) at 0.6, 16.0 (0.36/0.84)^0.713 / (11.7 x 0.36^0.507) at 0.2
+  EXPECT_CONTAINS(md, "| 0.2 | 1.250 | -2.00 | 1.255 |");
+  EXPECT_CONTAINS(md, "| 0.6 | 1.250 | -2.00 | 1.494 |");
+  EXPECT_CONTAINS(md, "| 0.7 | 1.250 | -2.00 | — |"); // above the paper's range at Bo 2.85
+  // no paper row for kc = 200, no table; nor for a single kc
+  ours.back().kc_N_per_m = 200.0;
+  EXPECT_EQ(height_response_side_by_side(ours, paper), "");
+  EXPECT_EQ(height_response_side_by_side({ours.front()}, paper), "");
+}

@@ -37,6 +37,17 @@ std::string side_by_side_markdown(const std::vector<SweepRow> &ours,
                                   const std::vector<PaperRow> &paper,
                                   const std::vector<SweepRow> &as_paper = {});
 
+// The paper's width W [m] at z/H from a row's Ries law, Wtop [1 - (1 - z/H)^2]^gamma, with its
+// convention for Wtop: the law's below Bo = 1, the width at z/H = 0.6 above (the curve through it).
+double paper_width(const PaperRow &p, double z_over_H);
+
+// The cohesion response per height (height_response.hpp), ours between the lowest and the highest
+// kc of the sweep, next to the paper's: the ratio of the widths of its rows of the same two kc
+// (paper_width), where it fitted the higher one (its z/H range). Markdown; empty unless the sweep
+// has two kc and the paper rows of both.
+std::string height_response_side_by_side(const std::vector<SweepRow> &ours,
+                                         const std::vector<PaperRow> &paper);
+
 // The paper's row of kc, or nullptr.
 const PaperRow *paper_row_of(const std::vector<PaperRow> &paper, double kc_N_per_m);
 
