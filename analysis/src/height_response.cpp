@@ -1,5 +1,7 @@
 #include "splitbottom/height_response.hpp"
 
+#include <fmt/format.h>
+
 namespace splitbottom {
 
 std::vector<double> response_levels()
@@ -23,6 +25,16 @@ std::vector<HeightResponse> height_response(const SweepRow &lo, const SweepRow &
     out.push_back(r);
   }
   return out;
+}
+
+std::string width_ratio_cell(const HeightResponse &r)
+{
+  return r.width_ratio ? fmt::format("{:.3f}", *r.width_ratio) : "—";
+}
+
+std::string centre_shift_cell_mm(const HeightResponse &r)
+{
+  return r.centre_shift_m ? fmt::format("{:+.2f}", 1e3 * *r.centre_shift_m) : "—";
 }
 
 } // namespace splitbottom

@@ -158,12 +158,11 @@ std::string height_response_side_by_side(const std::vector<SweepRow> &ours,
     const bool fitted = r.z_over_H >= p_hi->zmin_over_H - 1e-9 &&
                         r.z_over_H <= p_hi->zmax_over_H + 1e-9 &&
                         r.z_over_H <= p_lo->zmax_over_H + 1e-9;
-    s += fmt::format("| {:.1f} | {} | {} | {} |\n", r.z_over_H,
-                     r.width_ratio ? fmt::format("{:.3f}", *r.width_ratio) : "—",
-                     r.centre_shift_m ? fmt::format("{:+.2f}", 1e3 * *r.centre_shift_m) : "—",
-                     fitted ? fmt::format("{:.3f}", paper_width(*p_hi, r.z_over_H) /
-                                                        paper_width(*p_lo, r.z_over_H))
-                            : "—");
+    s += fmt::format(
+        "| {:.1f} | {} | {} | {} |\n", r.z_over_H, width_ratio_cell(r), centre_shift_cell_mm(r),
+        fitted
+            ? fmt::format("{:.3f}", paper_width(*p_hi, r.z_over_H) / paper_width(*p_lo, r.z_over_H))
+            : "—");
   }
   return s;
 }

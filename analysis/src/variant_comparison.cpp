@@ -316,8 +316,7 @@ std::string height_response_markdown(const Comparison &c)
         continue;
       }
       const auto &r = responses[l];
-      s += fmt::format(" {} / {} |", r.width_ratio ? fmt::format("{:.3f}", *r.width_ratio) : "—",
-                       r.centre_shift_m ? fmt::format("{:+.2f}", 1e3 * *r.centre_shift_m) : "—");
+      s += " " + width_ratio_cell(r) + " / " + centre_shift_cell_mm(r) + " |";
     }
     s += "\n";
   }

@@ -8,6 +8,7 @@
 #include "splitbottom/sweep_table.hpp"
 
 #include <optional>
+#include <string>
 #include <vector>
 
 namespace splitbottom {
@@ -25,5 +26,9 @@ std::vector<double> response_levels();
 // level, each run with its own H): nullopt where either run has no rows around it.
 std::vector<HeightResponse> height_response(const SweepRow &lo, const SweepRow &hi,
                                             const std::vector<double> &levels);
+
+// Table cells: the width ratio as "1.234", the centre shift in mm as "+1.23"; "—" where absent.
+std::string width_ratio_cell(const HeightResponse &r);
+std::string centre_shift_cell_mm(const HeightResponse &r);
 
 } // namespace splitbottom
