@@ -47,6 +47,7 @@ add_library(splitbottom_analysis STATIC
   src/paper_table.cpp
   src/stability_map.cpp
   src/speed_accuracy.cpp
+  src/steady_state.cpp
   src/stress_field.cpp
   src/strain_rate_directions.cpp
   src/sweep_table.cpp
@@ -99,6 +100,8 @@ add_executable(sbtool
   tool/timing_command.cpp
   tool/windows_command.cpp
   tool/windows_plot_command.cpp
+  tool/window_series.cpp
+  tool/steady_command.cpp
 )
 target_link_libraries(sbtool PRIVATE splitbottom_analysis CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")

@@ -219,6 +219,16 @@ struct WindowsPlotArgs {
 CLI::App *add_windows_plot_command(CLI::App &app, WindowsPlotArgs &args);
 int run_windows_plot(const WindowsPlotArgs &args);
 
+struct SteadyArgs {
+  std::vector<std::string> inputs; // [LABEL=]windows.csv
+  double from_rad = 0.1;
+  double resolve_sigma = 2.0;
+  double relative_tolerance = 0.01;
+  std::string markdown_out;
+};
+CLI::App *add_steady_command(CLI::App &app, SteadyArgs &args);
+int run_steady(const SteadyArgs &args);
+
 struct CompareArgs {
   std::vector<std::string> references, variants;
   std::vector<std::string> paired; // VARIANT=REFERENCE, folder names

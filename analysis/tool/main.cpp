@@ -32,6 +32,7 @@ int main(int argc, char **argv)
   sbtool::SnapshotPlotArgs snapshot_args;
   sbtool::WindowsArgs windows_args;
   sbtool::WindowsPlotArgs windows_plot_args;
+  sbtool::SteadyArgs steady_args;
   sbtool::CompareArgs compare_args;
   sbtool::AccuracyArgs accuracy_args;
   sbtool::FloorArgs floor_args;
@@ -53,6 +54,7 @@ int main(int argc, char **argv)
   auto *snapshot = sbtool::add_snapshot_command(app, snapshot_args);
   auto *windows = sbtool::add_windows_command(app, windows_args);
   auto *windows_plot = sbtool::add_windows_plot_command(app, windows_plot_args);
+  auto *steady = sbtool::add_steady_command(app, steady_args);
   auto *compare = sbtool::add_compare_command(app, compare_args);
   auto *accuracy = sbtool::add_accuracy_command(app, accuracy_args);
   auto *floor = sbtool::add_floor_command(app, floor_args);
@@ -84,6 +86,7 @@ int main(int argc, char **argv)
     if (*snapshot) return sbtool::run_snapshot(snapshot_args);
     if (*windows) return sbtool::run_windows(windows_args);
     if (*windows_plot) return sbtool::run_windows_plot(windows_plot_args);
+    if (*steady) return sbtool::run_steady(steady_args);
     if (*compare) return sbtool::run_compare(compare_args);
     if (*accuracy) return sbtool::run_accuracy(accuracy_args);
     if (*floor) return sbtool::run_floor(floor_args);

@@ -2,6 +2,7 @@
 
 #include "commands.hpp"
 #include "snapshot_args.hpp"
+#include "window_series.hpp"
 
 #include "splitbottom/axisymmetric_fields.hpp"
 #include "splitbottom/band_analysis.hpp"
@@ -148,6 +149,12 @@ int run_windows(const WindowsArgs &args)
     fmt::print("{:>7.3f} {:>7.3f} {:>11} {:>10} {:>7} {:>7} {:>9} {:>9}  {}\n", w.from_rad,
                w.to_rad, value(w.Rc_top_m, 1e3), value(w.W_top_m, 1e3), value(w.beta),
                value(w.gamma), value(w.overlap_over_limit), w.snapshots, w.status);
+  // where each quantity settles, so that the averaging window is chosen by the run
+  WindowSeries series{args.run, {}};
+  for (const auto &w : windows)
+    series.rows.push_back(
+        {w.from_rad, w.to_rad, w.Rc_top_m, w.W_top_m, w.beta, w.gamma, w.overlap_over_limit});
+  fmt::print("\n{}", steady_state_markdown(series, {}));
   if (!args.csv_out.empty()) {
     auto out = open_output_file(args.csv_out);
     out << kWindowsCsvHeader << "\n";

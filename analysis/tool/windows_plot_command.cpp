@@ -3,7 +3,7 @@
 
 #include "commands.hpp"
 #include "gnuplot.hpp"
-#include "number_text.hpp"
+#include "window_series.hpp"
 
 #include <fmt/format.h>
 
@@ -17,74 +17,6 @@
 namespace fs = std::filesystem;
 
 namespace sbtool {
-namespace {
-
-struct WindowRow {
-  double from_rad = 0.0, to_rad = 0.0;
-  std::optional<double> Rc_top_m, W_top_m, beta, gamma, overlap_over_limit;
-};
-
-struct WindowSeries {
-  std::string label; // LABEL= of --in, or the CSV's folder name
-  std::vector<WindowRow> rows;
-};
-
-// One CSV of `sbtool windows --csv`: nine numeric fields (empty: not measured), then the status,
-// which may hold commas and is not needed here.
-WindowSeries read_windows_csv(const std::string &spec)
-{
-  WindowSeries series;
-  std::string path = spec;
-  if (const auto eq = spec.find('='); eq != std::string::npos) {
-    series.label = spec.substr(0, eq);
-    path = spec.substr(eq + 1);
-  }
-  if (series.label.empty()) series.label = fs::absolute(path).parent_path().filename().string();
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(fmt::format("{}: cannot open", path));
-  std::string line;
-  if (!std::getline(in, line) || line != kWindowsCsvHeader)
-    throw std::runtime_error(fmt::format(
-        "{}:1: not a CSV of `sbtool windows --csv` (its header is '{}')", path, kWindowsCsvHeader));
-  for (std::size_t number = 2; std::getline(in, line); ++number) {
-    std::vector<std::string> fields;
-    std::size_t start = 0;
-    while (fields.size() < 9) {
-      const auto comma = line.find(',', start);
-      if (comma == std::string::npos) break;
-      fields.push_back(line.substr(start, comma - start));
-      start = comma + 1;
-    }
-    if (fields.size() < 9)
-      throw std::runtime_error(
-          fmt::format("{}:{}: {} fields before the status, not 9", path, number, fields.size()));
-    auto number_at = [&](std::size_t k) -> std::optional<double> {
-      if (fields[k].empty()) return std::nullopt;
-      const auto v = parse_finite(fields[k]);
-      if (!v)
-        throw std::runtime_error(
-            fmt::format("{}:{}: field {} = '{}' is not a number", path, number, k + 1, fields[k]));
-      return v;
-    };
-    WindowRow row;
-    const auto from = number_at(0), to = number_at(1);
-    if (!from || !to || !(*to > *from))
-      throw std::runtime_error(fmt::format("{}:{}: the window [{}, {}] is not an interval", path,
-                                           number, fields[0], fields[1]));
-    row.from_rad = *from;
-    row.to_rad = *to;
-    row.Rc_top_m = number_at(3);
-    row.W_top_m = number_at(4);
-    row.beta = number_at(5);
-    row.gamma = number_at(6);
-    row.overlap_over_limit = number_at(7);
-    series.rows.push_back(row);
-  }
-  if (series.rows.empty()) throw std::runtime_error(fmt::format("{}: no windows", path));
-  return series;
-}
-
-} // namespace
 
 CLI::App *add_windows_plot_command(CLI::App &app, WindowsPlotArgs &args)
 {

@@ -22,6 +22,7 @@ add_executable(splitbottom_analysis_tests
   snapshot_h5_test.cpp
   speed_accuracy_test.cpp
   stability_map_test.cpp
+  steady_state_test.cpp
   stress_field_test.cpp
   sweep_table_test.cpp
   unger_fit_test.cpp

@@ -387,6 +387,64 @@ TEST_F(SbtoolCli, WindowsPlotDrawsTheCsvOfEachRun)
   EXPECT_FALSE(fs::exists(path("x.png")));
 }
 
+// steady fits each quantity's windows: a fast relaxation settles where its remaining drift meets
+// the tolerance (1 % of its mean), a slow one not within the run, a ramp drifts, noise is steady
+TEST_F(SbtoolCli, SteadyTellsWhereEachQuantitySettles)
+{
+  std::ofstream csv(path("windows.csv"));
+  csv.precision(10);
+  csv << "from_rad,to_rad,H_m,Rc_top_m,W_top_m,beta,gamma,overlap_over_plastic_limit,snapshots,"
+         "status\n";
+  double w_mean = 0.0;
+  for (int k = 0; k < 14; ++k) {
+    const double mid = 0.05 + 0.1 * k, sign = k % 2 ? 1.0 : -1.0;
+    const double W_mm = 13.0 + 3.0 * std::exp(-(mid - 0.15) / 0.3);
+    if (k > 0) w_mean += W_mm / 13.0;
+    csv << 0.1 * k << "," << 0.1 * (k + 1) << ",0.036," << 0.0762 + sign * 2e-4 << ","
+        << W_mm * 1e-3 << "," << 2.6 - 0.2 * mid + sign * 0.005 << "," << 0.6 + sign * 0.02 << ","
+        << 0.42 - 0.07 * std::exp(-(mid - 0.15) / 2.0) << ",1,\"ok\"\n";
+  }
+  csv.close();
+  const auto r =
+      run("steady --in 'kc100=" + path("windows.csv") + "' --markdown '" + path("steady.md") + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  auto row = [&](const std::string &name) {
+    std::vector<std::string> cells;
+    const auto at = r.output.find("| " + name + " |");
+    if (at == std::string::npos) return cells;
+    std::istringstream line(r.output.substr(at + 1, r.output.find('\n', at) - at - 1));
+    for (std::string cell; std::getline(line, cell, '|');)
+      cells.push_back(cell.substr(1, cell.size() - 2));
+    return cells;
+  };
+  const auto W = row("W at the top (mm)");
+  ASSERT_EQ(W.size(), 8u) << r.output;
+  EXPECT_EQ(W[1], "relaxing");
+  EXPECT_NEAR(std::stod(W[4]), 0.15 + 0.3 * std::log(3.0 / (0.01 * w_mean)), 2e-3) << W[4];
+  EXPECT_NEAR(std::stod(W[2]), 13.0, 1e-3);
+  EXPECT_EQ(row("Rc at the top (mm)")[1], "steady");
+  EXPECT_EQ(row("Rc at the top (mm)")[4], "0.15");
+  EXPECT_EQ(row("beta")[1], "drifting");
+  EXPECT_EQ(row("beta")[4], "not within the run");
+  EXPECT_EQ(row("gamma")[1], "steady");
+  const auto overlap = row("<delta>/delta^p_max");
+  ASSERT_EQ(overlap.size(), 8u);
+  EXPECT_EQ(overlap[1], "relaxing");
+  EXPECT_NE(overlap[4].find("(beyond the run)"), std::string::npos) << overlap[4];
+  EXPECT_NE(r.output.find("Not settled within the run (to 1.35 rad): beta, <delta>/delta^p_max."),
+            std::string::npos)
+      << r.output;
+  std::ifstream md(path("steady.md"));
+  EXPECT_EQ(std::string((std::istreambuf_iterator<char>(md)), {}), r.output);
+
+  // too few windows left after --from is said per quantity, not a crash
+  const auto late = run("steady --in '" + path("windows.csv") + "' --from 1.2");
+  ASSERT_EQ(late.exit_code, 0) << late.output;
+  EXPECT_NE(late.output.find("2 windows from 1.2 rad on: the steady state needs at least 3"),
+            std::string::npos)
+      << late.output;
+}
+
 TEST_F(SbtoolCli, PlotTakesTheGeometryFromTheFit)
 {
   if (run("plot --profile /dev/null --out x.png --what omega").output.find("gnuplot not found") !=

@@ -1,0 +1,39 @@
+#pragma once
+
+// Internal to sbtool: a run's windows of rotation as `sbtool windows` measures them and its CSV
+// holds them, read back by `windows-plot` and `steady`, and the steady-state report of them.
+
+#include "splitbottom/steady_state.hpp"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace sbtool {
+
+struct WindowRow {
+  double from_rad = 0.0, to_rad = 0.0;
+  std::optional<double> Rc_top_m, W_top_m, beta, gamma, overlap_over_limit;
+};
+
+struct WindowSeries {
+  std::string label; // LABEL= of --in, or the CSV's folder name
+  std::vector<WindowRow> rows;
+};
+
+// One CSV of `sbtool windows --csv`, given as [LABEL=]PATH. Throws std::runtime_error naming the
+// file and line of anything malformed.
+WindowSeries read_windows_csv(const std::string &spec);
+
+struct SteadyReportOptions {
+  double from_rad = 0.1;            // as splitbottom::SteadyStateOptions
+  double resolve_sigma = 2.0;       // as splitbottom::SteadyStateOptions
+  double relative_tolerance = 0.01; // of the quantity's mean, below which a drift is settled
+};
+
+// Markdown: per quantity (Rc and W at the top, beta, gamma, <delta>/delta^p_max) its approach to
+// the steady state (splitbottom::steady_state), and the angle from which every one of them is
+// settled, the averaging window the run supports. Windows without a value are left out.
+std::string steady_state_markdown(const WindowSeries &series, const SteadyReportOptions &options);
+
+} // namespace sbtool
