@@ -353,6 +353,12 @@ std::string comparison_markdown(const Comparison &c)
     }
     s += "\n";
   }
+  // the sd of two is itself uncertain by 1/sqrt(2(n - 1)) = 71 %: say so where it is read
+  if (c.n_reference < 3)
+    s += fmt::format("\nOnly {} references: their sd is itself uncertain by about {:.0f} %, so a "
+                     "distance of a few such sd is no evidence of an effect; measure the scatter "
+                     "with at least three independent packings.\n",
+                     c.n_reference, 100.0 / std::sqrt(2.0 * (c.n_reference - 1.0)));
   return s;
 }
 

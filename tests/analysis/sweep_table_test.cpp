@@ -283,6 +283,12 @@ TEST(VariantComparison, SetsVariantsAgainstTheReferenceScatter)
   EXPECT_CONTAINS(md, "| spring | kp500 viscous luding/fn, z0 floor | 3.000 (+2.8 sd) |");
   // W_top ratio: references 1.0 and 0.875 (mean 0.9375, sd 0.0884), the variant 1.2
   EXPECT_CONTAINS(md, "1.200 (+3.0 sd)"); // (1.2 - 0.9375) / 0.0884
+  EXPECT_CONTAINS(md, "Only 2 references: their sd is itself uncertain by about 71 %");
+  const auto three = splitbottom::compare_variants({variant("ref-a", 2.5, 2.6, 7e-3, 7e-3),
+                                                    variant("ref-b", 2.7, 2.8, 8e-3, 7e-3),
+                                                    variant("ref-c", 2.6, 2.7, 8e-3, 7e-3)},
+                                                   {});
+  EXPECT_EQ(splitbottom::comparison_markdown(three).find("Only"), std::string::npos);
   EXPECT_THROW(splitbottom::compare_variants({variant("ref-a", 2.5, 2.6, 7e-3, 7e-3)}, {}),
                std::invalid_argument);
 }
