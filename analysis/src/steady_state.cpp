@@ -3,6 +3,7 @@
 #include "least_squares.hpp"
 
 #include <fmt/format.h>
+#include <gsl/gsl_cdf.h>
 
 #include <algorithm>
 #include <cmath>
@@ -38,6 +39,13 @@ Line fit_line(const std::vector<AngleSample> &s)
   line.residual_sd = std::sqrt(rss / (n - 2.0));
   line.slope_error = line.residual_sd / std::sqrt(sxx);
   return line;
+}
+
+// The threshold of `sigmas` normal standard errors for an estimate with `dof` degrees of freedom:
+// the Student-t quantile of the same one-sided probability.
+double threshold(double sigmas, int dof)
+{
+  return dof > 0 ? gsl_cdf_tdist_Pinv(gsl_cdf_ugaussian_P(sigmas), dof) : HUGE_VAL;
 }
 
 } // namespace
@@ -150,12 +158,18 @@ SteadyState steady_state(const std::vector<AngleSample> &windows, const SteadySt
   const auto line = fit_line(s);
   out.slope_per_rad = line.slope;
   out.slope_error_per_rad = line.slope_error;
-  out.relaxation = fit_relaxation(s);
+  out.relaxation =
+      s.size() >= options.min_relaxation_windows
+          ? fit_relaxation(s)
+          : FitResult::failure(FitStatus::too_few_points,
+                               fmt::format("{} windows, a relaxation is fitted to at least {}",
+                                           s.size(), options.min_relaxation_windows));
 
-  const double k = options.resolve_sigma;
   const auto &f = out.relaxation;
-  const bool resolved = f.ok() && f.dof > 0 && std::abs(f.value("dx")) > k * f.error("dx") &&
-                        f.value("theta_r") > k * f.error("theta_r");
+  const double k_fit = threshold(options.resolve_sigma, f.dof);
+  const bool resolved = f.ok() && f.dof > 0 && std::abs(f.value("dx")) > k_fit * f.error("dx") &&
+                        f.value("theta_r") > k_fit * f.error("theta_r");
+  const double k_line = threshold(options.resolve_sigma, static_cast<int>(s.size()) - 2);
   if (resolved) {
     out.approach = Approach::relaxing;
     const double dx = f.value("dx"), tr = f.value("theta_r");
@@ -166,7 +180,7 @@ SteadyState steady_state(const std::vector<AngleSample> &windows, const SteadySt
     out.settled_rad =
         out.first_rad + (std::abs(dx) > below ? tr * std::log(std::abs(dx) / below) : 0.0);
     out.drift_at_last = dx * std::exp(-(out.last_rad - out.first_rad) / tr);
-  } else if (std::abs(line.slope) > k * line.slope_error) {
+  } else if (std::abs(line.slope) > k_line * line.slope_error) {
     out.approach = Approach::drifting;
     out.scatter = line.residual_sd;
   } else {

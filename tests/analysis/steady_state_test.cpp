@@ -127,6 +127,26 @@ TEST(SteadyState, AStraightTrendIsDriftingWithoutASteadyValue)
   EXPECT_NEAR(s.scatter, 0.1, 0.05);
 }
 
+TEST(SteadyState, AFewWindowsNeedStudentsThreshold)
+{
+  // five windows: a slope of exactly 3 standard errors (residuals orthogonal to the line), beyond
+  // 2 normal sigma but short of Student's t for 3 degrees of freedom (3.3 at the same level)
+  const double e = 0.1, slope = 3.0 * e * std::sqrt(100.0 / 3.0);
+  const double r[] = {1.0, -2.0, 0.0, 2.0, -1.0};
+  std::vector<AngleSample> w;
+  for (int k = 0; k < 5; ++k) {
+    const double theta = 0.15 + 0.1 * k;
+    w.push_back({theta, 13.0 + slope * theta + e * r[k]});
+  }
+  const auto s = steady_state(w);
+  EXPECT_NEAR(s.slope_per_rad / s.slope_error_per_rad, 3.0, 1e-9);
+  EXPECT_EQ(s.approach, Approach::steady);
+  EXPECT_EQ(s.relaxation.status, FitStatus::too_few_points); // fewer than 6 windows
+  SteadyStateOptions loose;
+  loose.resolve_sigma = 1.5; // t = 1.9 for 3 dof
+  EXPECT_EQ(steady_state(w, loose).approach, Approach::drifting);
+}
+
 TEST(SteadyState, BadWindowsAreRefusedByName)
 {
   auto w = windows(creep, 0.0, nullptr);

@@ -34,8 +34,12 @@ double relaxation_value(double angle_rad, double x_inf, double dx, double theta_
 FitResult fit_relaxation(const std::vector<AngleSample> &samples, int max_iterations = 200);
 
 struct SteadyStateOptions {
-  double from_rad = 0.1;      // windows whose middle is below this are the band forming: not fitted
-  double resolve_sigma = 2.0; // a drift counts when it exceeds this many standard errors
+  double from_rad = 0.1; // windows whose middle is below this are the band forming: not fitted
+  // A drift counts when it exceeds this many standard errors, read as the normal quantile it
+  // stands for and taken from Student's t for the fit's degrees of freedom (a few windows' scatter
+  // is itself uncertain).
+  double resolve_sigma = 2.0;
+  std::size_t min_relaxation_windows = 6; // fewer: only the straight-line trend is tested
   // A drift left below this [the quantity's unit] counts as settled even where it exceeds the
   // windows' scatter (a smooth mean, such as the overlap's, has almost none); 0: the scatter alone.
   double tolerance = 0.0;
@@ -43,7 +47,7 @@ struct SteadyStateOptions {
 
 enum class Approach {
   steady,   // no drift resolved: steady from the first fitted window, at the windows' mean
-  relaxing, // a relaxation resolved (|dx| and theta_r each beyond resolve_sigma errors)
+  relaxing, // a relaxation resolved (|dx| and theta_r each beyond the threshold)
   drifting, // a significant straight-line trend whose curvature the run does not resolve
 };
 const char *to_string(Approach approach);
