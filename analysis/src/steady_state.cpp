@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <stdexcept>
 
 namespace splitbottom {
@@ -65,6 +66,8 @@ const char *to_string(Approach approach)
     return "relaxing";
   case Approach::drifting:
     return "drifting";
+  case Approach::creeping:
+    return "creeping";
   }
   return "?";
 }
@@ -180,6 +183,30 @@ SteadyState steady_state(const std::vector<AngleSample> &windows, const SteadySt
     out.settled_rad =
         out.first_rad + (std::abs(dx) > below ? tr * std::log(std::abs(dx) / below) : 0.0);
     out.drift_at_last = dx * std::exp(-(out.last_rad - out.first_rad) / tr);
+    // one exponential describes the tail too only if the later half's residuals have no trend
+    std::vector<AngleSample> tail;
+    for (std::size_t i = s.size() / 2; i < s.size(); ++i)
+      tail.push_back(
+          {s[i].angle_rad,
+           s[i].value - relaxation_value(s[i].angle_rad, f.value("x_inf"), dx, tr, out.first_rad)});
+    if (tail.size() >= 3) {
+      const auto t = fit_line(tail);
+      out.tail_slope_per_rad = t.slope;
+      out.tail_slope_error_per_rad = t.slope_error;
+      const bool onwards = t.slope * dx < 0.0; // dx > 0 approaches from above
+      const bool resolved_trend =
+          std::abs(t.slope) >
+          threshold(options.resolve_sigma, static_cast<int>(tail.size()) - 2) * t.slope_error;
+      // a creep that moves the quantity less than the tolerance over the tail does not matter
+      const bool matters =
+          std::abs(t.slope) * (tail.back().angle_rad - tail.front().angle_rad) > options.tolerance;
+      if (onwards && resolved_trend && matters) {
+        out.approach = Approach::creeping;
+        out.steady.reset();
+        out.steady_error.reset();
+        out.settled_rad.reset();
+      }
+    }
   } else if (std::abs(line.slope) > k_line * line.slope_error) {
     out.approach = Approach::drifting;
     out.scatter = line.residual_sd;

@@ -107,8 +107,9 @@ std::string steady_state_markdown(const WindowSeries &series, const SteadyReport
       "one window's scatter or {} % of its mean (Rc: the scatter alone).\n\n",
       series.label, options.from_rad, options.resolve_sigma, 100.0 * options.relative_tolerance);
   out +=
-      "| quantity | approach | steady value | theta_r (rad) | settled from (rad) | drift left at "
-      "the last window | slope (per rad) | scatter |\n|---|---|---|---|---|---|---|---|\n";
+      "| quantity | approach | steady value | theta_r (rad) | later half off the fit (per rad) | "
+      "settled from (rad) | drift left at the last window | slope (per rad) | scatter "
+      "|\n|---|---|---|---|---|---|---|---|---|\n";
   std::optional<double> window_from; // the latest settling angle of all quantities
   std::vector<std::string> unsettled;
   double last = 0.0;
@@ -130,21 +131,24 @@ std::string steady_state_markdown(const WindowSeries &series, const SteadyReport
     try {
       s = splitbottom::steady_state(samples, o);
     } catch (const std::invalid_argument &e) {
-      out += fmt::format("| {} | — ({}) | | | | | | |\n", q.name, e.what());
+      out += fmt::format("| {} | — ({}) | | | | | | | |\n", q.name, e.what());
       unsettled.push_back(q.name);
       continue;
     }
     last = std::max(last, s.last_rad);
-    std::string theta_r = "—", drift = "—";
-    if (s.approach == splitbottom::Approach::relaxing) {
+    std::string theta_r = "—", tail = "—", drift = "—";
+    if (s.approach == splitbottom::Approach::relaxing ||
+        s.approach == splitbottom::Approach::creeping) {
       theta_r = pm(s.relaxation.value("theta_r"), s.relaxation.error("theta_r"));
+      tail = pm(s.tail_slope_per_rad, s.tail_slope_error_per_rad);
       drift = num(s.drift_at_last);
     }
     std::string settled = "not within the run";
     if (s.settled_rad)
       settled = num(*s.settled_rad) + (s.settled_within_run() ? "" : " (beyond the run)");
-    out += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} |\n", q.name, to_string(s.approach),
-                       s.steady ? pm(*s.steady, *s.steady_error) : std::string("—"), theta_r,
+    out += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", q.name,
+                       to_string(s.approach),
+                       s.steady ? pm(*s.steady, *s.steady_error) : std::string("—"), theta_r, tail,
                        settled, drift, pm(s.slope_per_rad, s.slope_error_per_rad), num(s.scatter));
     if (s.settled_within_run())
       window_from = std::max(window_from.value_or(0.0), *s.settled_rad);

@@ -418,19 +418,19 @@ TEST_F(SbtoolCli, SteadyTellsWhereEachQuantitySettles)
     return cells;
   };
   const auto W = row("W at the top (mm)");
-  ASSERT_EQ(W.size(), 8u) << r.output;
+  ASSERT_EQ(W.size(), 9u) << r.output;
   EXPECT_EQ(W[1], "relaxing");
-  EXPECT_NEAR(std::stod(W[4]), 0.15 + 0.3 * std::log(3.0 / (0.01 * w_mean)), 2e-3) << W[4];
+  EXPECT_NEAR(std::stod(W[5]), 0.15 + 0.3 * std::log(3.0 / (0.01 * w_mean)), 2e-3) << W[5];
   EXPECT_NEAR(std::stod(W[2]), 13.0, 1e-3);
   EXPECT_EQ(row("Rc at the top (mm)")[1], "steady");
-  EXPECT_EQ(row("Rc at the top (mm)")[4], "0.15");
+  EXPECT_EQ(row("Rc at the top (mm)")[5], "0.15");
   EXPECT_EQ(row("beta")[1], "drifting");
-  EXPECT_EQ(row("beta")[4], "not within the run");
+  EXPECT_EQ(row("beta")[5], "not within the run");
   EXPECT_EQ(row("gamma")[1], "steady");
   const auto overlap = row("<delta>/delta^p_max");
-  ASSERT_EQ(overlap.size(), 8u);
+  ASSERT_EQ(overlap.size(), 9u);
   EXPECT_EQ(overlap[1], "relaxing");
-  EXPECT_NE(overlap[4].find("(beyond the run)"), std::string::npos) << overlap[4];
+  EXPECT_NE(overlap[5].find("(beyond the run)"), std::string::npos) << overlap[5];
   EXPECT_NE(r.output.find("Not settled within the run (to 1.35 rad): beta, <delta>/delta^p_max."),
             std::string::npos)
       << r.output;

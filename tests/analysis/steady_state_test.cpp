@@ -72,6 +72,8 @@ TEST(SteadyState, ARelaxationSettlesWhereItsDriftMeetsTheScatter)
   const auto s = steady_state(windows(creep, noise, &rng)); // the first window is left out
   ASSERT_EQ(s.approach, Approach::relaxing) << s.relaxation.reason;
   EXPECT_EQ(s.windows, 13u);
+  // an exponential's later half follows the fit: its residuals have no trend
+  EXPECT_LT(std::abs(s.tail_slope_per_rad), 3.0 * s.tail_slope_error_per_rad);
   EXPECT_DOUBLE_EQ(s.first_rad, 0.15);
   EXPECT_NEAR(s.scatter, noise, 0.6 * noise);
   ASSERT_TRUE(s.steady && s.steady_error);
@@ -82,6 +84,28 @@ TEST(SteadyState, ARelaxationSettlesWhereItsDriftMeetsTheScatter)
   EXPECT_NEAR(*s.settled_rad, kTheta0 + kTheta * std::log(-kDx / noise), 0.25);
   EXPECT_FALSE(s.settled_within_run());
   EXPECT_NEAR(s.drift_at_last, kDx * std::exp(-(1.35 - kTheta0) / kTheta), 0.004);
+}
+
+TEST(SteadyState, ACreepSlowerThanOneExponentialHasNoSettlingAngle)
+{
+  // a power-law approach: each later stretch relaxes more slowly than the one before, so a single
+  // exponential fitted to all windows would settle it too early
+  std::mt19937_64 rng(13);
+  const auto power = [](double theta) {
+    return 0.45 - 0.1 * std::pow(1.0 + (theta - 0.15) / 0.1, -0.7);
+  };
+  const auto w = windows(power, 2e-4, &rng);
+  const auto s = steady_state(w);
+  EXPECT_EQ(s.approach, Approach::creeping) << s.relaxation.reason;
+  // a creep by less than the tolerance over the later half does not count
+  SteadyStateOptions coarse;
+  coarse.tolerance = 0.02;
+  EXPECT_EQ(steady_state(w, coarse).approach, Approach::relaxing);
+  ASSERT_TRUE(s.relaxation.ok());
+  EXPECT_GT(s.tail_slope_per_rad, 4.0 * s.tail_slope_error_per_rad); // on upwards, as dx < 0
+  EXPECT_FALSE(s.steady);
+  EXPECT_FALSE(s.settled_rad);
+  EXPECT_GT(s.slope_per_rad, 0.0);
 }
 
 TEST(SteadyState, AFastRelaxationSettlesWithinTheRun)

@@ -49,6 +49,11 @@ enum class Approach {
   steady,   // no drift resolved: steady from the first fitted window, at the windows' mean
   relaxing, // a relaxation resolved (|dx| and theta_r each beyond the threshold)
   drifting, // a significant straight-line trend whose curvature the run does not resolve
+  // relaxing, but the later half of the windows still moves away from the fit, on in the
+  // direction of the approach (their residuals' trend beyond the threshold, and by more than the
+  // tolerance over the later half): slower than one exponential (a creep), so neither x_inf nor a
+  // settling angle follows
+  creeping,
 };
 const char *to_string(Approach approach);
 
@@ -58,12 +63,15 @@ struct SteadyState {
   double first_rad = 0.0, last_rad = 0.0;                // their middles
   double slope_per_rad = 0.0, slope_error_per_rad = 0.0; // a straight line through them
   FitResult relaxation; // the relaxation fit, also when not resolved (its reason or errors)
+  // relaxing or creeping: the trend of the later half's residuals about the fit (0 for one
+  // exponential, of the approach's sign for a slower creep) [unit per rad]
+  double tail_slope_per_rad = 0.0, tail_slope_error_per_rad = 0.0;
   double scatter = 0.0; // rms window-to-window scatter about the model (relaxing) or the mean
-  // x_inf (relaxing) or the mean (steady), with its standard error; none when drifting
+  // x_inf (relaxing) or the mean (steady), with its standard error; none when drifting or creeping
   std::optional<double> steady, steady_error;
   // From here on the remaining drift |dx| exp(-(theta - theta_0)/theta_r) is below one window's
-  // scatter or the tolerance (first_rad when steady; none when drifting); beyond last_rad: not
-  // within the run.
+  // scatter or the tolerance (first_rad when steady; none when drifting or creeping); beyond
+  // last_rad: not within the run.
   std::optional<double> settled_rad;
   double drift_at_last = 0.0; // the remaining drift at the last window (relaxing), signed
   bool settled_within_run() const { return settled_rad && *settled_rad <= last_rad; }
