@@ -14,7 +14,7 @@
 # the scene's packing) neither refills nor orphans the unfinished runs of the sweep.
 # --extend RUNS continues the finished runs of another sweep (RUNS/<scene>/kc<kc>/, e.g. of 0.5 rad)
 # to a larger --var angle, into DIR (inputs/run-scene --extend; a kc without one there starts anew).
-# --skip-angle: the rotation (rad) left out of the averages, from the runs' windows.txt.
+# --skip-angle: the rotation (rad) left out of the averages, from the runs' steady.md.
 # A run that is not finished (a segment ended at --var segment_angle, or --no-run: analyse only)
 # is analysed as far as it got, from its partial folder; its scene.env says shear_finished=0.
 #
@@ -23,7 +23,9 @@
 # and windows.txt/csv (sbtool windows: Rc and W at the top, beta, gamma and <delta>/delta* per
 # 0.1 rad, the approach to the steady state)
 # and for the sweep: RESULTS/table.md, table.csv, sweep.png, forces.png (sbtool table),
-# windows.png (sbtool windows-plot: every run's windows), command.txt (this command).
+# windows.png (sbtool windows-plot: every run's windows), steady.md (sbtool steady: per run and
+# quantity, relaxing, drifting or steady, and from which angle; what --skip-angle should follow),
+# command.txt (this command).
 # Defaults: --runs out/campaign (large dumps, not committed), --results bench/results/campaign-<scene>.
 # Exit status: 0 when every run and fit succeeded, 1 when some failed (see the table), 2 for bad usage.
 BUILD_TARGETS="ludingplugin sbtool"
@@ -131,6 +133,8 @@ csvs=()
 for kc in $kcs; do [[ ! -s $results/kc$kc/windows.csv ]] || csvs+=(--in "kc$kc/windows.csv"); done
 [[ ${#csvs[@]} -eq 0 ]] || (cd "$results" && "$sbtool" windows-plot "${csvs[@]}" --out windows.png >/dev/null) ||
   failed+=("windows.png: sbtool windows-plot failed")
+[[ ${#csvs[@]} -eq 0 ]] || (cd "$results" && "$sbtool" steady "${csvs[@]}" --markdown steady.md >/dev/null) ||
+  failed+=("steady.md: sbtool steady failed")
 # quoted, so that it runs again as written (--kc "0 200"); notes on how the runs were made belong
 # in RESULTS/notes.txt, which this leaves alone
 {
