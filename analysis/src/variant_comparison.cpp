@@ -75,16 +75,21 @@ VariantMeasures read_variant(const fs::path &folder)
             [](const SweepRow &a, const SweepRow &b) { return a.kc_N_per_m < b.kc_N_per_m; });
   v.parameters = v.rows.front().parameters;
   v.base_height_m = v.rows.front().base_height_m;
-  const auto &lo = v.rows.front(), &hi = v.rows.back();
-  if (v.rows.size() >= 2 && lo.W_top_m && hi.W_top_m && lo.W_top_m->value > 0.0)
-    v.width_ratio = hi.W_top_m->value / lo.W_top_m->value;
-  if (v.rows.size() >= 2 && lo.Rc_top_m && hi.Rc_top_m)
-    v.centre_shift_m = hi.Rc_top_m->value - lo.Rc_top_m->value;
-  if (v.rows.size() >= 2 && lo.W_mid_m && hi.W_mid_m && lo.W_mid_m->value > 0.0)
-    v.mid_width_ratio = hi.W_mid_m->value / lo.W_mid_m->value;
-  if (v.rows.size() >= 2 && lo.Wtop_m && hi.W_mid_m && lo.Wtop_m->value > 0.0)
-    v.paper_width_ratio = hi.W_mid_m->value / lo.Wtop_m->value;
+  if (v.rows.size() >= 2) v.response = cohesion_response(v.rows.front(), v.rows.back());
   return v;
+}
+
+CohesionResponse cohesion_response(const SweepRow &lo, const SweepRow &hi)
+{
+  CohesionResponse r;
+  if (lo.W_top_m && hi.W_top_m && lo.W_top_m->value > 0.0)
+    r.width_ratio = hi.W_top_m->value / lo.W_top_m->value;
+  if (lo.Rc_top_m && hi.Rc_top_m) r.centre_shift_m = hi.Rc_top_m->value - lo.Rc_top_m->value;
+  if (lo.W_mid_m && hi.W_mid_m && lo.W_mid_m->value > 0.0)
+    r.mid_width_ratio = hi.W_mid_m->value / lo.W_mid_m->value;
+  if (lo.Wtop_m && hi.W_mid_m && lo.Wtop_m->value > 0.0)
+    r.paper_width_ratio = hi.W_mid_m->value / lo.Wtop_m->value;
+  return r;
 }
 
 namespace {
@@ -243,6 +248,8 @@ Comparison compare_variants(const std::vector<VariantMeasures> &references,
         "comparison: {} reference variant(s); the scatter needs two or more", references.size()));
   Comparison c;
   for (const auto &r : references.front().rows) c.kcs.push_back(r.kc_N_per_m);
+  c.kc_lo = c.kcs.front();
+  c.kc_hi = c.kcs.back();
   for (const double kc : c.kcs)
     for (const char *m : kMeasures) c.measure_names.push_back(fmt::format("{}@kc{:g}", m, kc));
   c.measure_names.push_back("W_top ratio");
@@ -259,10 +266,13 @@ Comparison compare_variants(const std::vector<VariantMeasures> &references,
       for (std::size_t k = 0; k < std::size(kMeasures); ++k)
         values.push_back(r ? measure(*r, k) : std::nullopt);
     }
-    values.push_back(v.width_ratio);
-    values.push_back(v.centre_shift_m);
-    values.push_back(v.mid_width_ratio);
-    values.push_back(v.paper_width_ratio);
+    const SweepRow *lo = row_at(v, c.kc_lo), *hi = row_at(v, c.kc_hi);
+    const auto response =
+        lo && hi && c.kc_hi > c.kc_lo ? cohesion_response(*lo, *hi) : CohesionResponse{};
+    values.push_back(response.width_ratio);
+    values.push_back(response.centre_shift_m);
+    values.push_back(response.mid_width_ratio);
+    values.push_back(response.paper_width_ratio);
     c.values.push_back(std::move(values));
   }
   for (std::size_t m = 0; m < c.measure_names.size(); ++m) {
@@ -273,10 +283,11 @@ Comparison compare_variants(const std::vector<VariantMeasures> &references,
   }
 
   c.levels = response_levels();
-  for (const auto &v : c.variants)
-    c.responses.push_back(v.rows.size() >= 2
-                              ? height_response(v.rows.front(), v.rows.back(), c.levels)
-                              : std::vector<HeightResponse>{});
+  for (const auto &v : c.variants) {
+    const SweepRow *lo = row_at(v, c.kc_lo), *hi = row_at(v, c.kc_hi);
+    c.responses.push_back(lo && hi && c.kc_hi > c.kc_lo ? height_response(*lo, *hi, c.levels)
+                                                        : std::vector<HeightResponse>{});
+  }
   for (std::size_t l = 0; l < c.levels.size(); ++l) {
     std::vector<double> ratios, shifts;
     for (std::size_t v = 0; v < c.n_reference; ++v) {
@@ -353,6 +364,10 @@ std::string comparison_markdown(const Comparison &c)
     }
     s += "\n";
   }
+  if (c.kc_hi > c.kc_lo)
+    s += fmt::format("\nThe ratios and the shift: kc = {:g} against kc = {:g} N/m (the first "
+                     "reference's highest and lowest) for every variant.\n",
+                     c.kc_hi, c.kc_lo);
   // the sd of two is itself uncertain by 1/sqrt(2(n - 1)) = 71 %: say so where it is read
   if (c.n_reference < 3)
     s += fmt::format("\nOnly {} references: their sd is itself uncertain by about {:.0f} %, so a "

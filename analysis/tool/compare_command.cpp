@@ -14,7 +14,8 @@ CLI::App *add_compare_command(CLI::App &app, CompareArgs &args)
   auto *cmd = app.add_subcommand(
       "compare", "Variants of a parameter set against the scatter of independent reference runs: "
                  "beta, gamma, Wtop, Rc and W at the top per kc, and the change of W and Rc "
-                 "between the lowest and the highest kc, at the top and per height");
+                 "between the lowest and the highest kc the references share, at the top and per "
+                 "height");
   cmd->add_option("--reference", args.references,
                   "A reference variant: a folder with kc<kc>/ analysis folders "
                   "(bench/analyse-run.sh); two or more, independent packings of one set")
@@ -48,7 +49,9 @@ int run_compare(const CompareArgs &args)
   }
   std::string md = splitbottom::comparison_markdown(c);
   if (const auto heights = splitbottom::height_response_markdown(c); !heights.empty())
-    md += "\nThe response per height, the highest kc against the lowest:\n\n" + heights;
+    md += fmt::format("\nThe response per height, kc = {:g} against kc = {:g} N/m:\n\n", c.kc_hi,
+                      c.kc_lo) +
+          heights;
   if (!args.nulls.empty() && pairs.empty()) throw std::invalid_argument("--null needs --paired");
   if (!pairs.empty()) {
     const auto groups = splitbottom::paired_differences(c, pairs);

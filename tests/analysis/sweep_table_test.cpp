@@ -122,13 +122,13 @@ TEST_F(SweepFolder, AVariantIsItsKcFoldersWithTheirBase)
   ASSERT_EQ(v.rows.size(), 2u);
   EXPECT_EQ(v.rows.front().kc_N_per_m, 0.0);
   EXPECT_DOUBLE_EQ(v.base_height_m, 0.0022);
-  ASSERT_TRUE(v.width_ratio && v.centre_shift_m);
-  EXPECT_DOUBLE_EQ(*v.width_ratio, 1.0);
-  EXPECT_DOUBLE_EQ(*v.centre_shift_m, 0.0);
-  ASSERT_TRUE(v.mid_width_ratio && v.paper_width_ratio);
-  EXPECT_DOUBLE_EQ(*v.mid_width_ratio, 1.0);
+  ASSERT_TRUE(v.response.width_ratio && v.response.centre_shift_m);
+  EXPECT_DOUBLE_EQ(*v.response.width_ratio, 1.0);
+  EXPECT_DOUBLE_EQ(*v.response.centre_shift_m, 0.0);
+  ASSERT_TRUE(v.response.mid_width_ratio && v.response.paper_width_ratio);
+  EXPECT_DOUBLE_EQ(*v.response.mid_width_ratio, 1.0);
   // the paper's ratio: W at z/H = 0.6 at the highest kc over Ries' Wtop at the lowest
-  EXPECT_NEAR(*v.paper_width_ratio, (0.006 + 0.0017 / 3.0) / 0.0078, 1e-12);
+  EXPECT_NEAR(*v.response.paper_width_ratio, (0.006 + 0.0017 / 3.0) / 0.0078, 1e-12);
   auto other = v;
   other.name = "other";
   const auto c = compare_variants({v, other}, {});
@@ -258,7 +258,7 @@ splitbottom::VariantMeasures variant(const std::string &name, double beta0, doub
     r.W_top_m = splitbottom::Measured{W, 1e-4};
     v.rows.push_back(r);
   }
-  v.width_ratio = W50 / W0;
+  v.response = splitbottom::cohesion_response(v.rows.front(), v.rows.back());
   return v;
 }
 
@@ -284,6 +284,7 @@ TEST(VariantComparison, SetsVariantsAgainstTheReferenceScatter)
   // W_top ratio: references 1.0 and 0.875 (mean 0.9375, sd 0.0884), the variant 1.2
   EXPECT_CONTAINS(md, "1.200 (+3.0 sd)"); // (1.2 - 0.9375) / 0.0884
   EXPECT_CONTAINS(md, "Only 2 references: their sd is itself uncertain by about 71 %");
+  EXPECT_CONTAINS(md, "kc = 50 against kc = 0 N/m (the first reference's highest and lowest)");
   const auto three = splitbottom::compare_variants({variant("ref-a", 2.5, 2.6, 7e-3, 7e-3),
                                                     variant("ref-b", 2.7, 2.8, 8e-3, 7e-3),
                                                     variant("ref-c", 2.6, 2.7, 8e-3, 7e-3)},
@@ -291,6 +292,32 @@ TEST(VariantComparison, SetsVariantsAgainstTheReferenceScatter)
   EXPECT_EQ(splitbottom::comparison_markdown(three).find("Only"), std::string::npos);
   EXPECT_THROW(splitbottom::compare_variants({variant("ref-a", 2.5, 2.6, 7e-3, 7e-3)}, {}),
                std::invalid_argument);
+}
+
+TEST(VariantComparison, TakesTheResponseBetweenTheFirstReferencesKc)
+{
+  // ref-b also ran kc = 200, three times as wide: its response must still be kc 50 against 0
+  auto b = variant("ref-b", 2.7, 2.8, 8e-3, 7e-3);
+  splitbottom::SweepRow r200 = b.rows.back();
+  r200.kc_N_per_m = 200.0;
+  r200.W_top_m = splitbottom::Measured{24e-3, 1e-4};
+  b.rows.push_back(r200);
+  auto spring = variant("spring", 3.0, 2.7, 7.5e-3, 9e-3);
+  spring.rows.erase(spring.rows.begin()); // no kc = 0: no response
+  const auto c =
+      splitbottom::compare_variants({variant("ref-a", 2.5, 2.6, 7e-3, 7e-3), b}, {spring});
+  EXPECT_EQ(c.kcs, (std::vector<double>{0.0, 50.0}));
+  EXPECT_EQ(c.kc_lo, 0.0);
+  EXPECT_EQ(c.kc_hi, 50.0);
+  const auto ratio = static_cast<std::size_t>(
+      std::find(c.measure_names.begin(), c.measure_names.end(), "W_top ratio") -
+      c.measure_names.begin());
+  ASSERT_LT(ratio, c.measure_names.size());
+  ASSERT_TRUE(c.values[1][ratio]);
+  EXPECT_DOUBLE_EQ(*c.values[1][ratio], 7e-3 / 8e-3);
+  EXPECT_FALSE(c.values[2][ratio]);
+  EXPECT_TRUE(c.responses[2].empty());
+  EXPECT_NEAR(c.reference[ratio].mean, 0.5 * (1.0 + 7.0 / 8.0), 1e-12);
 }
 
 TEST(VariantComparison, PairedDifferencesPoolBySeedStem)

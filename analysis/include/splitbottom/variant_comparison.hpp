@@ -18,19 +18,24 @@
 namespace splitbottom {
 
 // The measures compared, per kc: beta, gamma, Wtop [m] (Ries), Rc and W at the top [m], W at
-// z/H = 0.6 [m]; and with the lowest (kc_lo) and highest (kc_hi) kc of the variant:
+// z/H = 0.6 [m]; and between two kc, kc_lo and kc_hi, the cohesion response below.
 // W_top(kc_hi) / W_top(kc_lo), Rc_top(kc_hi) - Rc_top(kc_lo) [m], W_0.6(kc_hi) / W_0.6(kc_lo),
 // and the paper's ratio W_0.6(kc_hi) / Wtop(kc_lo) (its Table I: Wtop from Ries' law at Bo = 0,
-// the width at z/H = 0.6 above Bo = 1).
+// the width at z/H = 0.6 above Bo = 1). Absent where a row or a measure is.
+struct CohesionResponse {
+  std::optional<double> width_ratio;
+  std::optional<double> centre_shift_m;
+  std::optional<double> mid_width_ratio;
+  std::optional<double> paper_width_ratio;
+};
+CohesionResponse cohesion_response(const SweepRow &lo, const SweepRow &hi);
+
 struct VariantMeasures {
-  std::string name;                        // the folder's name
-  std::string parameters;                  // the parameter set of its runs (RunParameters::label())
-  double base_height_m = 0.0;              // z0 of its fits (the lowest kc's; 0: the floor)
-  std::vector<SweepRow> rows;              // by kc, ascending
-  std::optional<double> width_ratio;       // W_top(kc_hi) / W_top(kc_lo)
-  std::optional<double> centre_shift_m;    // Rc_top(kc_hi) - Rc_top(kc_lo)
-  std::optional<double> mid_width_ratio;   // W_0.6(kc_hi) / W_0.6(kc_lo)
-  std::optional<double> paper_width_ratio; // W_0.6(kc_hi) / Wtop(kc_lo), as Table I
+  std::string name;           // the folder's name
+  std::string parameters;     // the parameter set of its runs (RunParameters::label())
+  double base_height_m = 0.0; // z0 of its fits (the lowest kc's; 0: the floor)
+  std::vector<SweepRow> rows; // by kc, ascending
+  CohesionResponse response;  // between its own lowest and highest kc
 };
 
 // Reads <folder>/kc*/ (each a folder read_sweep_row reads). Throws std::runtime_error naming the
@@ -44,13 +49,17 @@ struct Scatter {
 };
 
 struct Comparison {
-  std::vector<double> kcs;                // the kc columns, ascending
+  std::vector<double> kcs; // the kc columns, ascending: those of the first reference
+  // the cohesion response and the response per height are taken between these two, the lowest and
+  // the highest of kcs, for every variant (a variant with more kc would otherwise answer for
+  // another pair; one without either has none); equal when kcs has one kc only
+  double kc_lo = 0.0, kc_hi = 0.0;
   std::vector<std::string> measure_names; // "beta@kc0", ..., "W_top ratio", "Rc_top shift"
   std::vector<Scatter> reference;         // per measure
   std::vector<VariantMeasures> variants;  // the references first, then the others
   std::vector<std::vector<std::optional<double>>> values; // [variant][measure]
   std::size_t n_reference = 0;
-  // the same response per height (height_response.hpp, between the lowest and the highest kc):
+  // the same response per height (height_response.hpp, between kc_lo and kc_hi):
   // the levels, each variant's response there (empty for a variant of one kc), and the
   // references' scatter of the width ratio and the centre shift [m] per level
   std::vector<double> levels;
@@ -58,8 +67,9 @@ struct Comparison {
   std::vector<Scatter> reference_width_ratio, reference_centre_shift_m;
 };
 
-// The references must share their kc values; a variant's kc that the references lack is not
-// compared. Throws std::invalid_argument for fewer than two references.
+// Compares the kc values of the first reference; a variant's other kc are not compared, and a
+// measure counts the references that have it. Throws std::invalid_argument for fewer than two
+// references.
 Comparison compare_variants(const std::vector<VariantMeasures> &references,
                             const std::vector<VariantMeasures> &others);
 
