@@ -154,7 +154,9 @@ int run_windows(const WindowsArgs &args)
   for (const auto &w : windows)
     series.rows.push_back(
         {w.from_rad, w.to_rad, w.Rc_top_m, w.W_top_m, w.beta, w.gamma, w.overlap_over_limit});
-  fmt::print("\n{}", steady_state_markdown(series, {}));
+  SteadyReportOptions steady; // the first window holds the band's forming
+  steady.from_rad = args.every_rad;
+  fmt::print("\n{}", steady_state_markdown(series, steady));
   if (!args.csv_out.empty()) {
     auto out = open_output_file(args.csv_out);
     out << kWindowsCsvHeader << "\n";

@@ -106,7 +106,7 @@ ls "$partial"/shear.*.restart >/dev/null || fail "no restart file in $partial"
 grep -qx 'shear_finished=0' "$partial/scene.env" || fail "no scene.env with shear_finished=0 in $partial"
 "${SBTOOL:?}" windows --run "$partial" --every 0.025 >"$work/two-windows.txt" 2>&1 ||
   { cat "$work/two-windows.txt"; fail "sbtool windows on the unfinished run"; }
-[[ $(awk 'NR > 2 { n++; to = $2 } END { print n, to }' "$work/two-windows.txt") == "1 0.025" ]] ||
+[[ $(awk 'NR > 2 && NF == 0 { exit } NR > 2 { n++; to = $2 } END { print n, to }' "$work/two-windows.txt") == "1 0.025" ]] ||
   fail "sbtool windows on the unfinished run: not one window up to 0.025 rad: $(cat "$work/two-windows.txt")"
 good=$(ls "$partial" | sed -n 's/^shear\.\([0-9]*\)\.restart$/\1/p' | sort -n | tail -n 1)
 head -c 20000 "$partial/shear.$good.restart" >"$partial/shear.$((good * 2)).restart"
@@ -182,6 +182,6 @@ awk -v m="$shift_m" 'BEGIN { exit !(m < 1e-9) }' || fail "the rotating wall diff
 # the analysis reads the extension as one run of 0.075 rad
 "${SBTOOL:?}" windows --run "$c" --every 0.025 >"$work/ext-windows.txt" 2>&1 ||
   { cat "$work/ext-windows.txt"; fail "sbtool windows on the extension"; }
-[[ $(awk 'NR > 2 { n++; to = $2 } END { print n, to }' "$work/ext-windows.txt") == "3 0.075" ]] ||
+[[ $(awk 'NR > 2 && NF == 0 { exit } NR > 2 { n++; to = $2 } END { print n, to }' "$work/ext-windows.txt") == "3 0.075" ]] ||
   fail "sbtool windows: not three windows up to 0.075 rad: $(cat "$work/ext-windows.txt")"
 echo "extended to 0.075 rad: $(blocks "$c" | wc -l) profile blocks, snapshots at $(snaps "$c"), wall as in one go"
