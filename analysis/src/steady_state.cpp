@@ -113,7 +113,6 @@ FitResult fit_relaxation(const std::vector<AngleSample> &s, int max_iterations)
 
   // Starts: the last window as x_inf, the excess over it at the first, theta_r from a tenth of
   // the span to three spans; the best converged one wins.
-  detail::ScopedGslErrorsAsStatus guard;
   detail::LeastSquaresSolution best;
   for (const double tr0 : {0.1 * span, 0.3 * span, span, 3.0 * span}) {
     const double x0 = s.back().value, dx0 = s.front().value - x0;
