@@ -75,7 +75,6 @@ VariantMeasures read_variant(const fs::path &folder)
             [](const SweepRow &a, const SweepRow &b) { return a.kc_N_per_m < b.kc_N_per_m; });
   v.parameters = v.rows.front().parameters;
   v.base_height_m = v.rows.front().base_height_m;
-  if (v.rows.size() >= 2) v.response = cohesion_response(v.rows.front(), v.rows.back());
   return v;
 }
 
@@ -259,6 +258,7 @@ Comparison compare_variants(const std::vector<VariantMeasures> &references,
   c.n_reference = references.size();
   c.variants = references;
   c.variants.insert(c.variants.end(), others.begin(), others.end());
+  c.levels = response_levels();
   for (const auto &v : c.variants) {
     std::vector<std::optional<double>> values;
     for (const double kc : c.kcs) {
@@ -266,14 +266,17 @@ Comparison compare_variants(const std::vector<VariantMeasures> &references,
       for (std::size_t k = 0; k < std::size(kMeasures); ++k)
         values.push_back(r ? measure(*r, k) : std::nullopt);
     }
+    // the cohesion response, at the top and per height, between the comparison's two kc
     const SweepRow *lo = row_at(v, c.kc_lo), *hi = row_at(v, c.kc_hi);
-    const auto response =
-        lo && hi && c.kc_hi > c.kc_lo ? cohesion_response(*lo, *hi) : CohesionResponse{};
+    const bool pair = lo && hi && c.kc_hi > c.kc_lo;
+    const auto response = pair ? cohesion_response(*lo, *hi) : CohesionResponse{};
     values.push_back(response.width_ratio);
     values.push_back(response.centre_shift_m);
     values.push_back(response.mid_width_ratio);
     values.push_back(response.paper_width_ratio);
     c.values.push_back(std::move(values));
+    c.responses.push_back(pair ? height_response(*lo, *hi, c.levels)
+                               : std::vector<HeightResponse>{});
   }
   for (std::size_t m = 0; m < c.measure_names.size(); ++m) {
     std::vector<double> xs;
@@ -282,12 +285,6 @@ Comparison compare_variants(const std::vector<VariantMeasures> &references,
     c.reference.push_back(scatter_of(xs));
   }
 
-  c.levels = response_levels();
-  for (const auto &v : c.variants) {
-    const SweepRow *lo = row_at(v, c.kc_lo), *hi = row_at(v, c.kc_hi);
-    c.responses.push_back(lo && hi && c.kc_hi > c.kc_lo ? height_response(*lo, *hi, c.levels)
-                                                        : std::vector<HeightResponse>{});
-  }
   for (std::size_t l = 0; l < c.levels.size(); ++l) {
     std::vector<double> ratios, shifts;
     for (std::size_t v = 0; v < c.n_reference; ++v) {

@@ -122,13 +122,14 @@ TEST_F(SweepFolder, AVariantIsItsKcFoldersWithTheirBase)
   ASSERT_EQ(v.rows.size(), 2u);
   EXPECT_EQ(v.rows.front().kc_N_per_m, 0.0);
   EXPECT_DOUBLE_EQ(v.base_height_m, 0.0022);
-  ASSERT_TRUE(v.response.width_ratio && v.response.centre_shift_m);
-  EXPECT_DOUBLE_EQ(*v.response.width_ratio, 1.0);
-  EXPECT_DOUBLE_EQ(*v.response.centre_shift_m, 0.0);
-  ASSERT_TRUE(v.response.mid_width_ratio && v.response.paper_width_ratio);
-  EXPECT_DOUBLE_EQ(*v.response.mid_width_ratio, 1.0);
+  const auto response = cohesion_response(v.rows.front(), v.rows.back());
+  ASSERT_TRUE(response.width_ratio && response.centre_shift_m);
+  EXPECT_DOUBLE_EQ(*response.width_ratio, 1.0);
+  EXPECT_DOUBLE_EQ(*response.centre_shift_m, 0.0);
+  ASSERT_TRUE(response.mid_width_ratio && response.paper_width_ratio);
+  EXPECT_DOUBLE_EQ(*response.mid_width_ratio, 1.0);
   // the paper's ratio: W at z/H = 0.6 at the highest kc over Ries' Wtop at the lowest
-  EXPECT_NEAR(*v.response.paper_width_ratio, (0.006 + 0.0017 / 3.0) / 0.0078, 1e-12);
+  EXPECT_NEAR(*response.paper_width_ratio, (0.006 + 0.0017 / 3.0) / 0.0078, 1e-12);
   auto other = v;
   other.name = "other";
   const auto c = compare_variants({v, other}, {});
@@ -258,7 +259,6 @@ splitbottom::VariantMeasures variant(const std::string &name, double beta0, doub
     r.W_top_m = splitbottom::Measured{W, 1e-4};
     v.rows.push_back(r);
   }
-  v.response = splitbottom::cohesion_response(v.rows.front(), v.rows.back());
   return v;
 }
 

@@ -18,7 +18,7 @@
 namespace splitbottom {
 
 // The measures compared, per kc: beta, gamma, Wtop [m] (Ries), Rc and W at the top [m], W at
-// z/H = 0.6 [m]; and between two kc, kc_lo and kc_hi, the cohesion response below.
+// z/H = 0.6 [m]; and between two kc, kc_lo and kc_hi, the cohesion response:
 // W_top(kc_hi) / W_top(kc_lo), Rc_top(kc_hi) - Rc_top(kc_lo) [m], W_0.6(kc_hi) / W_0.6(kc_lo),
 // and the paper's ratio W_0.6(kc_hi) / Wtop(kc_lo) (its Table I: Wtop from Ries' law at Bo = 0,
 // the width at z/H = 0.6 above Bo = 1). Absent where a row or a measure is.
@@ -35,7 +35,6 @@ struct VariantMeasures {
   std::string parameters;     // the parameter set of its runs (RunParameters::label())
   double base_height_m = 0.0; // z0 of its fits (the lowest kc's; 0: the floor)
   std::vector<SweepRow> rows; // by kc, ascending
-  CohesionResponse response;  // between its own lowest and highest kc
 };
 
 // Reads <folder>/kc*/ (each a folder read_sweep_row reads). Throws std::runtime_error naming the
