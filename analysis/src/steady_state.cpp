@@ -146,8 +146,9 @@ SteadyState steady_state(const std::vector<AngleSample> &windows, const SteadySt
     if (!(s[i].angle_rad > s[i - 1].angle_rad))
       throw std::invalid_argument(fmt::format("window at {} rad does not follow the one at {} rad",
                                               s[i].angle_rad, s[i - 1].angle_rad));
-  if (!(options.tolerance >= 0.0))
-    throw std::invalid_argument(fmt::format("tolerance {} must be >= 0", options.tolerance));
+  if (!(options.tolerance >= 0.0) || !(options.relative_tolerance >= 0.0))
+    throw std::invalid_argument(fmt::format("tolerances {} and {} (relative) must be >= 0",
+                                            options.tolerance, options.relative_tolerance));
   if (s.size() < 3)
     throw std::invalid_argument(
         fmt::format("{} windows from {} rad on: the steady state needs at least 3", s.size(),
@@ -158,6 +159,8 @@ SteadyState steady_state(const std::vector<AngleSample> &windows, const SteadySt
   out.first_rad = s.front().angle_rad;
   out.last_rad = s.back().angle_rad;
   const auto line = fit_line(s);
+  const double tolerance =
+      std::max(options.tolerance, options.relative_tolerance * std::abs(line.mean));
   out.slope_per_rad = line.slope;
   out.slope_error_per_rad = line.slope_error;
   out.relaxation =
@@ -178,7 +181,7 @@ SteadyState steady_state(const std::vector<AngleSample> &windows, const SteadySt
     out.scatter = std::sqrt(f.reduced_chi2());
     out.steady = f.value("x_inf");
     out.steady_error = f.error("x_inf");
-    const double below = std::max(out.scatter, options.tolerance);
+    const double below = std::max(out.scatter, tolerance);
     out.settled_rad =
         out.first_rad + (std::abs(dx) > below ? tr * std::log(std::abs(dx) / below) : 0.0);
     out.drift_at_last = dx * std::exp(-(out.last_rad - out.first_rad) / tr);
@@ -198,7 +201,7 @@ SteadyState steady_state(const std::vector<AngleSample> &windows, const SteadySt
           threshold(options.resolve_sigma, static_cast<int>(tail.size()) - 2) * t.slope_error;
       // a creep that moves the quantity less than the tolerance over the tail does not matter
       const bool matters =
-          std::abs(t.slope) * (tail.back().angle_rad - tail.front().angle_rad) > options.tolerance;
+          std::abs(t.slope) * (tail.back().angle_rad - tail.front().angle_rad) > tolerance;
       if (onwards && resolved_trend && matters) {
         out.approach = Approach::creeping;
         out.steady.reset();

@@ -40,7 +40,7 @@ CLI::App *add_steady_command(CLI::App &app, SteadyArgs &args)
 
 int run_steady(const SteadyArgs &args)
 {
-  SteadyReportOptions options;
+  splitbottom::SteadyStateOptions options;
   options.from_rad = args.from_rad;
   options.resolve_sigma = args.resolve_sigma;
   options.relative_tolerance = args.relative_tolerance;

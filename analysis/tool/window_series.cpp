@@ -98,7 +98,8 @@ std::string pm(double v, double e)
 
 } // namespace
 
-std::string steady_state_markdown(const WindowSeries &series, const SteadyReportOptions &options)
+std::string steady_state_markdown(const WindowSeries &series,
+                                  const splitbottom::SteadyStateOptions &options)
 {
   std::string out = fmt::format(
       "Approach to the steady state of {}: windows from {} rad on, fitted with x(theta) = x_inf + "
@@ -118,15 +119,8 @@ std::string steady_state_markdown(const WindowSeries &series, const SteadyReport
     for (const auto &r : series.rows)
       if (const auto &v = r.*q.member)
         samples.push_back({0.5 * (r.from_rad + r.to_rad), q.scale * *v});
-    splitbottom::SteadyStateOptions o;
-    o.from_rad = options.from_rad;
-    o.resolve_sigma = options.resolve_sigma;
-    if (q.relative) { // of the mean over the fitted windows
-      double sum = 0.0, n = 0.0;
-      for (const auto &p : samples)
-        if (p.angle_rad >= options.from_rad) sum += p.value, n += 1.0;
-      if (n > 0.0) o.tolerance = options.relative_tolerance * std::abs(sum / n);
-    }
+    auto o = options;
+    if (!q.relative) o.relative_tolerance = 0.0;
     splitbottom::SteadyState s;
     try {
       s = splitbottom::steady_state(samples, o);

@@ -25,15 +25,11 @@ struct WindowSeries {
 // file and line of anything malformed.
 WindowSeries read_windows_csv(const std::string &spec);
 
-struct SteadyReportOptions {
-  double from_rad = 0.1;            // as splitbottom::SteadyStateOptions
-  double resolve_sigma = 2.0;       // as splitbottom::SteadyStateOptions
-  double relative_tolerance = 0.01; // of the quantity's mean, below which a drift is settled
-};
-
 // Markdown: per quantity (Rc and W at the top, beta, gamma, <delta>/delta^p_max) its approach to
 // the steady state (splitbottom::steady_state), and the angle from which every one of them is
-// settled, the averaging window the run supports. Windows without a value are left out.
-std::string steady_state_markdown(const WindowSeries &series, const SteadyReportOptions &options);
+// settled, the averaging window the run supports. Windows without a value are left out; the
+// relative tolerance of `options` does not apply to Rc, a position.
+std::string steady_state_markdown(const WindowSeries &series,
+                                  const splitbottom::SteadyStateOptions &options);
 
 } // namespace sbtool

@@ -154,8 +154,9 @@ int run_windows(const WindowsArgs &args)
   for (const auto &w : windows)
     series.rows.push_back(
         {w.from_rad, w.to_rad, w.Rc_top_m, w.W_top_m, w.beta, w.gamma, w.overlap_over_limit});
-  SteadyReportOptions steady; // the first window holds the band's forming
+  splitbottom::SteadyStateOptions steady; // as `sbtool steady`, from the second window
   steady.from_rad = args.every_rad;
+  steady.relative_tolerance = SteadyArgs{}.relative_tolerance;
   fmt::print("\n{}", steady_state_markdown(series, steady));
   if (!args.csv_out.empty()) {
     auto out = open_output_file(args.csv_out);

@@ -101,6 +101,9 @@ TEST(SteadyState, ACreepSlowerThanOneExponentialHasNoSettlingAngle)
   SteadyStateOptions coarse;
   coarse.tolerance = 0.02;
   EXPECT_EQ(steady_state(w, coarse).approach, Approach::relaxing);
+  SteadyStateOptions relative; // 5 % of the windows' mean, about 0.42: the same 0.02
+  relative.relative_tolerance = 0.05;
+  EXPECT_EQ(steady_state(w, relative).approach, Approach::relaxing);
   ASSERT_TRUE(s.relaxation.ok());
   EXPECT_GT(s.tail_slope_per_rad, 4.0 * s.tail_slope_error_per_rad); // on upwards, as dx < 0
   EXPECT_FALSE(s.steady);
@@ -187,6 +190,9 @@ TEST(SteadyState, BadWindowsAreRefusedByName)
   w = windows(creep, 0.0, nullptr);
   w.resize(3); // 0.05, 0.15, 0.25: two from 0.1 rad on
   EXPECT_THROW(steady_state(w), std::invalid_argument);
+  SteadyStateOptions negative;
+  negative.relative_tolerance = -0.01;
+  EXPECT_THROW(steady_state(windows(creep, 0.0, nullptr), negative), std::invalid_argument);
   expect_clean_failure(fit_relaxation({{0.1, 1.0}, {0.2, 2.0}, {0.3, 3.0}}),
                        FitStatus::too_few_points);
   expect_clean_failure(fit_relaxation({{0.1, 1.0}, {0.3, 2.0}, {0.2, 3.0}, {0.4, 1.0}}),

@@ -40,9 +40,11 @@ struct SteadyStateOptions {
   // is itself uncertain).
   double resolve_sigma = 2.0;
   std::size_t min_relaxation_windows = 6; // fewer: only the straight-line trend is tested
-  // A drift left below this [the quantity's unit] counts as settled even where it exceeds the
-  // windows' scatter (a smooth mean, such as the overlap's, has almost none); 0: the scatter alone.
+  // A drift left below this [the quantity's unit], or below relative_tolerance times the mean of
+  // the fitted windows, counts as settled even where it exceeds the windows' scatter (a smooth
+  // mean, such as the overlap's, has almost none); both 0: the scatter alone.
   double tolerance = 0.0;
+  double relative_tolerance = 0.0; // not for a position, whose origin is arbitrary
 };
 
 enum class Approach {
