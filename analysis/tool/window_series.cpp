@@ -15,8 +15,19 @@ namespace fs = std::filesystem;
 
 namespace sbtool {
 
-// One CSV of `sbtool windows --csv`: nine numeric fields (empty: not measured), then the status,
-// which may hold commas and is not needed here.
+void write_windows_csv(std::ostream &out, const WindowSeries &series)
+{
+  auto csv = [](const std::optional<double> &v) {
+    return v ? fmt::format("{:.10g}", *v) : std::string();
+  };
+  out << kWindowsCsvHeader << "\n";
+  for (const auto &w : series.rows)
+    out << fmt::format("{},{},{:.10g},{},{},{},{},{},{},\"{}\"\n", w.from_rad, w.to_rad, w.H_m,
+                       csv(w.Rc_top_m), csv(w.W_top_m), csv(w.beta), csv(w.gamma),
+                       csv(w.overlap_over_limit), w.snapshots, w.status);
+}
+
+// Nine numeric fields (empty: not measured), then the status in quotes, which may hold commas.
 WindowSeries read_windows_csv(const std::string &spec)
 {
   WindowSeries series;
@@ -63,7 +74,17 @@ WindowSeries read_windows_csv(const std::string &spec)
     row.W_top_m = number_at(4);
     row.beta = number_at(5);
     row.gamma = number_at(6);
+    row.H_m = number_at(2).value_or(0.0);
     row.overlap_over_limit = number_at(7);
+    const auto snapshots = number_at(8);
+    if (!snapshots || *snapshots < 0 || *snapshots != std::floor(*snapshots))
+      throw std::runtime_error(
+          fmt::format("{}:{}: snapshots = '{}' is not a count", path, number, fields[8]));
+    row.snapshots = static_cast<std::size_t>(*snapshots);
+    std::string status = line.substr(start);
+    if (status.size() >= 2 && status.front() == '"' && status.back() == '"')
+      status = status.substr(1, status.size() - 2);
+    row.status = status;
     series.rows.push_back(row);
   }
   if (series.rows.empty()) throw std::runtime_error(fmt::format("{}: no windows", path));

@@ -30,15 +30,6 @@ namespace {
 // Blocks and snapshots within 1 % of a window edge count as on it (the deck rounds blocks).
 constexpr double kSlack = 0.01;
 
-struct Window {
-  double from_rad = 0.0, to_rad = 0.0;
-  std::string status = "ok"; // or why the band could not be measured
-  double H_m = 0.0;
-  std::optional<double> Rc_top_m, W_top_m, beta, gamma; // the highest fitted row, the laws
-  std::size_t snapshots = 0;
-  std::optional<double> overlap_over_limit; // mean delta / delta^p_max of touching contacts
-};
-
 // The mean of delta / delta^p_max(a12) over the touching contacts (make_contact_set has left
 // out the pairs of two glued grains).
 std::optional<double> mean_overlap_over_limit(const splitbottom::ContactSet &set,
@@ -88,10 +79,11 @@ int run_windows(const WindowsArgs &args)
   double angle_rad = info.angle_rad;
   if (!file.blocks.empty())
     angle_rad = std::min(angle_rad, static_cast<double>(file.blocks.back().timestep) * rot * dt);
-  std::vector<Window> windows;
+  WindowSeries series{args.run, {}};
+  auto &windows = series.rows;
   const auto n = static_cast<std::size_t>(std::floor(angle_rad / args.every_rad + kSlack));
   for (std::size_t k = 0; k < n; ++k) {
-    Window w;
+    WindowRow w;
     w.from_rad = static_cast<double>(k) * args.every_rad;
     w.to_rad = w.from_rad + args.every_rad;
     try {
@@ -150,24 +142,13 @@ int run_windows(const WindowsArgs &args)
                w.to_rad, value(w.Rc_top_m, 1e3), value(w.W_top_m, 1e3), value(w.beta),
                value(w.gamma), value(w.overlap_over_limit), w.snapshots, w.status);
   // where each quantity settles, so that the averaging window is chosen by the run
-  WindowSeries series{args.run, {}};
-  for (const auto &w : windows)
-    series.rows.push_back(
-        {w.from_rad, w.to_rad, w.Rc_top_m, w.W_top_m, w.beta, w.gamma, w.overlap_over_limit});
   splitbottom::SteadyStateOptions steady; // as `sbtool steady`, from the second window
   steady.from_rad = args.every_rad;
   steady.relative_tolerance = SteadyArgs{}.relative_tolerance;
   fmt::print("\n{}", steady_state_markdown(series, steady));
   if (!args.csv_out.empty()) {
     auto out = open_output_file(args.csv_out);
-    out << kWindowsCsvHeader << "\n";
-    auto csv = [](const std::optional<double> &v) {
-      return v ? fmt::format("{:.10g}", *v) : std::string();
-    };
-    for (const auto &w : windows)
-      out << fmt::format("{},{},{:.10g},{},{},{},{},{},{},\"{}\"\n", w.from_rad, w.to_rad, w.H_m,
-                         csv(w.Rc_top_m), csv(w.W_top_m), csv(w.beta), csv(w.gamma),
-                         csv(w.overlap_over_limit), w.snapshots, w.status);
+    write_windows_csv(out, series);
   }
   return windows.empty() ? exit_fit_failed : exit_ok;
 }
