@@ -2,7 +2,7 @@
 # Cost of the contact models on one settled packing, as ratios measured side by side.
 #
 #   bench/contact-models.sh [--np N] [--steps N] [--rounds N] [--out DIR]
-#   bench/contact-models.sh --ab "old=DIR new=DIR" [--np N] [--steps N] [--rounds N]
+#   bench/contact-models.sh --ab "old=DIR new=DIR" [--np N] [--steps N] [--rounds N] [--result FILE]
 #
 # The packing is held still (no integrator): every model evaluates the same contacts each step,
 # with its history updated, so the pair time per atom-step compares the force kernels alone.
@@ -13,15 +13,16 @@
 # gran_hooke_history: LAMMPS's classic granular pair style.
 # --ab: two (or more) builds of the plugin (DIR holds a ludingplugin.so, e.g. a build's plugins/)
 # side by side, each with the specialised kernel on the default set (paper_kc50) and the spring
-# set (luding_kc50), against gran/hooke/history; writes contact-models-ab-np<N>.txt.
+# set (luding_kc50), against gran/hooke/history; writes contact-models-ab-np<N>.txt, or FILE with
+# --result. E.g. a plugin built with -DLUDING_PLUGIN_MARCH=native against the generic build.
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 root=$(cd "$here/.." && pwd)
-np=1; steps=1000; rounds=3; out=$root/out/bench; ab=""
+np=1; steps=1000; rounds=3; out=$root/out/bench; ab=""; result=""
 while [[ $# -gt 0 ]]; do
   case $1 in
     --np) np=$2; shift 2 ;; --steps) steps=$2; shift 2 ;; --rounds) rounds=$2; shift 2 ;;
-    --out) out=$2; shift 2 ;; --ab) ab=$2; shift 2 ;;
+    --out) out=$2; shift 2 ;; --ab) ab=$2; shift 2 ;; --result) result=$2; shift 2 ;;
     *) echo "unknown argument $1" >&2; exit 2 ;;
   esac
 done
@@ -95,10 +96,12 @@ for ((r = 1; r <= rounds; r++)); do
   done
 done
 mkdir -p "$here/results"
-result=$here/results/contact-models-np$np.txt
 command="bench/contact-models.sh --np $np --steps $steps --rounds $rounds"
-if [[ -n $ab ]]; then
-  result=$here/results/contact-models-ab-np$np.txt
+[[ -z $result ]] || command+=" --result $result"
+if [[ -z $ab ]]; then
+  result=${result:-$here/results/contact-models-np$np.txt}
+else
+  result=${result:-$here/results/contact-models-ab-np$np.txt}
   command+=" --ab \"$(for l in "${build_labels[@]}"; do printf '%s=<%s build> ' "$l" "$l"; done | sed 's/ $//')\""
 fi
 {

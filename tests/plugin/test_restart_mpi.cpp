@@ -209,14 +209,22 @@ TEST_F(History, RestartContinuesLikeAnUninterruptedRun)
 
 // the sheared packing with a smaller plastic limit (phi_f = 0.005), so that every branch of the
 // law is present, 200 steps each way, on the fast kernel and on pair granular's generic path
+// A plugin built for one CPU (CMake's LUDING_PLUGIN_MARCH) fuses multiply-adds that the generic
+// path in liblammps does not: the two then agree to rounding grown over the compared steps (up to
+// 1e-14 in positions and 1e-11 in forces and torques after 200 steps, measured), not bit for bit,
+// and a contact at the edge of a branch may land on the other side of it.
+const bool fused_build = std::string(SPLITBOTTOM_PLUGIN_MARCH) != "";
+const double same_positions = fused_build ? 1e-13 : 1e-15;
+const double same_forces = fused_build ? 1e-10 : 1e-13;
+
 void expect_fast_kernel_matches_generic_path(const LmpRun &fast, const LmpRun &generic)
 {
   const auto a = last_dump_frame(fast.dir / "forces.dump");
   const auto b = last_dump_frame(generic.dir / "forces.dump");
   ASSERT_GT(a.size(), 300u);
-  EXPECT_LT(max_rel_diff(a, b, 1, 4), 1e-15) << "positions";
-  EXPECT_LT(max_rel_diff(a, b, 4, 7), 1e-13) << "forces";
-  EXPECT_LT(max_rel_diff(a, b, 7, 10), 1e-13) << "torques";
+  EXPECT_LT(max_rel_diff(a, b, 1, 4), same_positions) << "positions";
+  EXPECT_LT(max_rel_diff(a, b, 4, 7), same_forces) << "forces";
+  EXPECT_LT(max_rel_diff(a, b, 7, 10), same_forces) << "torques";
   // and the histories: branch, maximum overlap and pull-off force of every contact
   const auto ca = last_dump_frame(fast.dir / "contacts.dump");
   const auto cb = last_dump_frame(generic.dir / "contacts.dump");
@@ -225,8 +233,10 @@ void expect_fast_kernel_matches_generic_path(const LmpRun &fast, const LmpRun &g
   for (const auto &c : cb) counts[static_cast<int>(c[0])]++;
   for (int branch = 1; branch <= 4; branch++)
     EXPECT_GT(counts[branch], 0) << "no contact on branch " << branch << " in the compared state";
-  EXPECT_LT(max_rel_diff(ca, cb, 0, 1), 1e-15) << "branches";
-  EXPECT_LT(max_rel_diff(ca, cb, 1, 3), 1e-13) << "maximum overlaps, pull-off forces";
+  std::size_t other_branch = 0;
+  for (std::size_t k = 0; k < ca.size(); k++) other_branch += ca[k][0] != cb[k][0];
+  EXPECT_LE(other_branch, fused_build ? ca.size() / 100 : 0) << "contacts on another branch";
+  EXPECT_LT(max_rel_diff(ca, cb, 1, 3), same_forces) << "maximum overlaps, pull-off forces";
 }
 
 std::string plastic_coeffs(const std::string &tangential)
@@ -253,7 +263,7 @@ TEST_F(History, FastKernelMatchesTheGenericPath)
   ASSERT_EQ(plain.exit_code, 0) << plain.output;
   const auto m = last_dump_frame(mixed.dir / "forces.dump");
   const auto g = last_dump_frame(plain.dir / "forces.dump");
-  EXPECT_LT(max_rel_diff(m, g, 4, 7), 1e-13) << "forces after switching to the fast kernel";
+  EXPECT_LT(max_rel_diff(m, g, 4, 7), same_forces) << "forces after switching to the fast kernel";
 }
 
 TEST_F(History, ViscousTangentialFastKernelMatchesTheGenericPath)
