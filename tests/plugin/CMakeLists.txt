@@ -10,22 +10,27 @@ target_link_libraries(splitbottom_lammps_library INTERFACE ${LAMMPS_ROOT}/lib/li
 
 find_program(MPIEXEC_PROGRAM NAMES mpirun mpiexec REQUIRED)
 
-function(splitbottom_plugin_test name)
-  add_executable(${name} ${name}.cpp)
+# a test program against a plugin build: its name, source, plugin target and that target's -march
+function(splitbottom_plugin_program name source plugin march)
+  add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE splitbottom_lammps_library GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
-    SPLITBOTTOM_PLUGIN_PATH="$<TARGET_FILE:ludingplugin>"
-    SPLITBOTTOM_PLUGIN_DIR="$<TARGET_FILE_DIR:ludingplugin>"
+    SPLITBOTTOM_PLUGIN_PATH="$<TARGET_FILE:${plugin}>"
+    SPLITBOTTOM_PLUGIN_DIR="$<TARGET_FILE_DIR:${plugin}>"
     SPLITBOTTOM_LMP="${LAMMPS_EXECUTABLE}"
     SPLITBOTTOM_MPIEXEC="${MPIEXEC_PROGRAM}"
     SPLITBOTTOM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     SPLITBOTTOM_BUILD_DIR="${PROJECT_BINARY_DIR}"
-    SPLITBOTTOM_PLUGIN_MARCH="${LUDING_PLUGIN_MARCH}")
+    SPLITBOTTOM_PLUGIN_MARCH="${march}")
   if(LAMMPS_UPSTREAM_ROOT)
     target_compile_definitions(${name} PRIVATE
       SPLITBOTTOM_UPSTREAM_LMP="${LAMMPS_UPSTREAM_ROOT}/bin/lmp")
   endif()
-  add_dependencies(${name} ludingplugin)
+  add_dependencies(${name} ${plugin})
+endfunction()
+
+function(splitbottom_plugin_test name)
+  splitbottom_plugin_program(${name} ${name}.cpp ludingplugin "${LUDING_PLUGIN_MARCH}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS plugin)
 endfunction()
 
@@ -37,6 +42,15 @@ splitbottom_plugin_test(test_coefficients)
 splitbottom_plugin_test(test_restart_mpi)
 splitbottom_plugin_test(test_cohesion)
 splitbottom_plugin_test(test_floor_backstop)
+
+# the kernel of a plugin built for this CPU (fused multiply-adds) against pair granular's generic
+# path, to rounding (lammps-plugin/CMakeLists.txt builds it when the main build is generic)
+if(TARGET ludingplugin_native)
+  splitbottom_plugin_program(test_restart_mpi_native test_restart_mpi.cpp ludingplugin_native native)
+  add_test(NAME native_kernel_matches_generic_path
+    COMMAND test_restart_mpi_native --gtest_filter=History.*FastKernelMatchesTheGenericPath)
+  set_tests_properties(native_kernel_matches_generic_path PROPERTIES LABELS plugin)
+endif()
 
 # the tiny split-bottom scene end to end: one run (a ctest fixture, about a minute on 2 ranks),
 # then checks of its output with the analysis library
