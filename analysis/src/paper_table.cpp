@@ -144,27 +144,46 @@ std::string height_response_side_by_side(const std::vector<SweepRow> &ours,
                                          const std::vector<PaperRow> &paper)
 {
   if (ours.size() < 2) return {};
-  const auto [lo, hi] =
-      std::minmax_element(ours.begin(), ours.end(), [](const SweepRow &a, const SweepRow &b) {
-        return a.kc_N_per_m < b.kc_N_per_m;
-      });
-  const PaperRow *p_lo = paper_row_of(paper, lo->kc_N_per_m);
-  const PaperRow *p_hi = paper_row_of(paper, hi->kc_N_per_m);
-  if (!p_lo || !p_hi) return {};
-  std::string s = fmt::format("| z/H | ours: W(kc {0:g}) / W(kc {1:g}) | ours: Rc shift (mm) | "
-                              "paper: W(Bo {2:g}) / W(Bo {3:g}) |\n|---|---|---|---|\n",
-                              hi->kc_N_per_m, lo->kc_N_per_m, p_hi->Bo, p_lo->Bo);
-  for (const auto &r : height_response(*lo, *hi, response_levels())) {
-    const bool fitted = r.z_over_H >= p_hi->zmin_over_H - 1e-9 &&
-                        r.z_over_H <= p_hi->zmax_over_H + 1e-9 &&
-                        r.z_over_H <= p_lo->zmax_over_H + 1e-9;
-    s += fmt::format(
-        "| {:.1f} | {} | {} | {} |\n", r.z_over_H, width_ratio_cell(r), centre_shift_cell_mm(r),
-        fitted
-            ? fmt::format("{:.3f}", paper_width(*p_hi, r.z_over_H) / paper_width(*p_lo, r.z_over_H))
-            : "—");
+  std::vector<const SweepRow *> sorted;
+  for (const auto &r : ours) sorted.push_back(&r);
+  std::stable_sort(sorted.begin(), sorted.end(), [](const SweepRow *a, const SweepRow *b) {
+    return a->kc_N_per_m < b->kc_N_per_m;
+  });
+  const SweepRow &lo = *sorted.front();
+  const PaperRow *p_lo = paper_row_of(paper, lo.kc_N_per_m);
+  const auto levels = response_levels();
+  std::string widths = "| z/H |", shifts = "| z/H |", rule = "|---|";
+  std::vector<std::vector<HeightResponse>> responses;
+  std::vector<const PaperRow *> p_his;
+  for (auto it = sorted.begin() + 1; it != sorted.end(); ++it) {
+    const SweepRow &hi = **it;
+    widths += fmt::format(" W(kc {:g}) / W(kc {:g}) |", hi.kc_N_per_m, lo.kc_N_per_m);
+    shifts += fmt::format(" Rc(kc {:g}) - Rc(kc {:g}) (mm) |", hi.kc_N_per_m, lo.kc_N_per_m);
+    rule += "---|";
+    responses.push_back(height_response(lo, hi, levels));
+    p_his.push_back(p_lo ? paper_row_of(paper, hi.kc_N_per_m) : nullptr);
   }
-  return s;
+  widths += "\n" + rule + "\n";
+  shifts += "\n" + rule + "\n";
+  for (std::size_t k = 0; k < levels.size(); ++k) {
+    widths += fmt::format("| {:.1f} |", levels[k]);
+    shifts += fmt::format("| {:.1f} |", levels[k]);
+    for (std::size_t c = 0; c < responses.size(); ++c) {
+      const HeightResponse &r = responses[c][k];
+      std::string cell = width_ratio_cell(r);
+      // the paper's ratio of the same two kc where it fitted both (its z/H ranges)
+      if (const PaperRow *p_hi = p_his[c]; p_hi && r.z_over_H >= p_hi->zmin_over_H - 1e-9 &&
+                                           r.z_over_H <= p_hi->zmax_over_H + 1e-9 &&
+                                           r.z_over_H <= p_lo->zmax_over_H + 1e-9)
+        cell += fmt::format(" (paper {:.3f})",
+                            paper_width(*p_hi, r.z_over_H) / paper_width(*p_lo, r.z_over_H));
+      widths += " " + cell + " |";
+      shifts += " " + centre_shift_cell_mm(r) + " |";
+    }
+    widths += "\n";
+    shifts += "\n";
+  }
+  return widths + "\n" + shifts;
 }
 
 const char *to_string(ClaimVerdict::Verdict v)

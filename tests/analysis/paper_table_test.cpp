@@ -137,14 +137,26 @@ TEST(PaperTable, SetsTheResponsePerHeightNextToThePapers)
     ours.push_back(r);
   }
   const auto md = height_response_side_by_side(ours, paper);
-  EXPECT_CONTAINS(md, "| z/H | ours: W(kc 100) / W(kc 0) | ours: Rc shift (mm) | "
-                      "paper: W(Bo 2.85) / W(Bo 0) |");
+  EXPECT_CONTAINS(md, "| z/H | W(kc 100) / W(kc 0) |\n|---|---|\n");
   // 16.0 / (11.7 x 0.84^0.507) at 0.6, 16.0 (0.36/0.84)^0.713 / (11.7 x 0.36^0.507) at 0.2
-  EXPECT_CONTAINS(md, "| 0.2 | 1.250 | -2.00 | 1.255 |");
-  EXPECT_CONTAINS(md, "| 0.6 | 1.250 | -2.00 | 1.494 |");
-  EXPECT_CONTAINS(md, "| 0.7 | 1.250 | -2.00 | — |"); // above the paper's range at Bo 2.85
-  // no paper row for kc = 200, no table; nor for a single kc
-  ours.back().kc_N_per_m = 200.0;
-  EXPECT_EQ(height_response_side_by_side(ours, paper), "");
+  EXPECT_CONTAINS(md, "| 0.2 | 1.250 (paper 1.255) |");
+  EXPECT_CONTAINS(md, "| 0.6 | 1.250 (paper 1.494) |");
+  EXPECT_CONTAINS(md, "| 0.7 | 1.250 |"); // above the paper's range at Bo 2.85
+  EXPECT_CONTAINS(md, "| z/H | Rc(kc 100) - Rc(kc 0) (mm) |\n|---|---|\n| 0.1 | -2.00 |");
+  // every kc against the lowest, in the order of kc whatever the order given; a kc the paper
+  // has no row of (200) is ours alone
+  SweepRow k50 = ours.back(), k200 = ours.back();
+  k50.kc_N_per_m = 50.0;
+  for (auto &z : k50.rows) z.W_m.value *= 0.9 / 1.25;
+  k200.kc_N_per_m = 200.0;
+  for (auto &z : k200.rows) z.W_m.value *= 1.5 / 1.25;
+  const auto all = height_response_side_by_side({k200, ours.back(), ours.front(), k50}, paper);
+  EXPECT_CONTAINS(all, "| z/H | W(kc 50) / W(kc 0) | W(kc 100) / W(kc 0) | W(kc 200) / W(kc 0) |");
+  // the paper's Bo = 1.5 row (kc = 50) is fitted over 0.1-0.8
+  EXPECT_CONTAINS(all, "| 0.8 | 0.900 (paper ");
+  EXPECT_NE(all.find("| 0.6 | 0.900 (paper "), std::string::npos) << all;
+  EXPECT_NE(all.find(" | 1.250 (paper 1.494) | 1.500 |\n"), std::string::npos) << all;
+  EXPECT_CONTAINS(all, "| 0.4 | -2.00 | -2.00 | -2.00 |");
+  // a single kc: no table
   EXPECT_EQ(height_response_side_by_side({ours.front()}, paper), "");
 }

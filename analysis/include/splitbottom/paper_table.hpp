@@ -41,10 +41,10 @@ std::string side_by_side_markdown(const std::vector<SweepRow> &ours,
 // convention for Wtop: the law's below Bo = 1, the width at z/H = 0.6 above (the curve through it).
 double paper_width(const PaperRow &p, double z_over_H);
 
-// The cohesion response per height (height_response.hpp), ours between the lowest and the highest
-// kc of the sweep, next to the paper's: the ratio of the widths of its rows of the same two kc
-// (paper_width), where it fitted the higher one (its z/H range). Markdown; empty unless the sweep
-// has two kc and the paper rows of both.
+// The cohesion response per height (height_response.hpp) of every kc of the sweep against its
+// lowest: the width ratio, with the paper's (the ratio of the widths of its rows of the same two
+// kc, paper_width) where the paper has both rows and fitted them there (its z/H ranges), and the
+// centre's shift. Markdown, two tables; empty unless the sweep has two kc.
 std::string height_response_side_by_side(const std::vector<SweepRow> &ours,
                                          const std::vector<PaperRow> &paper);
 
