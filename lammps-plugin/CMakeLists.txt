@@ -29,10 +29,19 @@ function(luding_plugin target dir march)
   endif()
 endfunction()
 
+include(CheckCXXCompilerFlag)
+if(LUDING_PLUGIN_MARCH)
+  # one cached answer per value, so that a changed value is checked again
+  string(MAKE_C_IDENTIFIER "LUDING_MARCH_${LUDING_PLUGIN_MARCH}_ACCEPTED" _accepted)
+  check_cxx_compiler_flag(-march=${LUDING_PLUGIN_MARCH} ${_accepted})
+  if(NOT ${_accepted})
+    message(FATAL_ERROR "LUDING_PLUGIN_MARCH = '${LUDING_PLUGIN_MARCH}': the compiler does not "
+                        "accept -march=${LUDING_PLUGIN_MARCH}")
+  endif()
+endif()
 luding_plugin(ludingplugin plugins "${LUDING_PLUGIN_MARCH}")
 # for the tests: a second build for this machine's CPU, when the main one is generic, so that the
 # fused kernel's identity test runs as well
-include(CheckCXXCompilerFlag)
 check_cxx_compiler_flag(-march=native LUDING_HAS_MARCH_NATIVE)
 if(SPLITBOTTOM_BUILD_TESTS AND NOT LUDING_PLUGIN_MARCH AND LUDING_HAS_MARCH_NATIVE)
   luding_plugin(ludingplugin_native plugins-native native)
