@@ -347,10 +347,8 @@ int run_table(const TableArgs &args)
     if (const auto heights = splitbottom::height_response_side_by_side(rows, paper);
         !heights.empty())
       side << "\nWhere in height cohesion widens the band and moves it, every kc against the "
-              "lowest: "
-              "ours from the erf rows, the paper's from the Ries laws of its rows (where it has "
-              "both "
-              "and fitted them):\n\n"
+              "lowest: ours from the erf rows, the paper's from the Ries laws of its rows (where "
+              "it has both and fitted them):\n\n"
            << heights;
   }
   for (const auto *job : {&force_job, &sweep_job}) {

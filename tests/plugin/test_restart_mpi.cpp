@@ -207,8 +207,6 @@ TEST_F(History, RestartContinuesLikeAnUninterruptedRun)
   }
 }
 
-// the sheared packing with a smaller plastic limit (phi_f = 0.005), so that every branch of the
-// law is present, 200 steps each way, on the fast kernel and on pair granular's generic path
 // A plugin built for one CPU (CMake's LUDING_PLUGIN_MARCH) fuses multiply-adds that the generic
 // path in liblammps does not: the two then agree to rounding grown over the compared steps (up to
 // 1e-14 in positions and 1e-11 in forces and torques after 200 steps, measured), not bit for bit,
@@ -217,6 +215,8 @@ const bool fused_build = std::string(SPLITBOTTOM_PLUGIN_MARCH) != "";
 const double same_positions = fused_build ? 1e-13 : 1e-15;
 const double same_forces = fused_build ? 1e-10 : 1e-13;
 
+// the sheared packing with a smaller plastic limit (phi_f = 0.005), so that every branch of the
+// law is present, 200 steps each way, on the fast kernel and on pair granular's generic path
 void expect_fast_kernel_matches_generic_path(const LmpRun &fast, const LmpRun &generic)
 {
   const auto a = last_dump_frame(fast.dir / "forces.dump");
