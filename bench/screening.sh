@@ -5,6 +5,7 @@
 # scale), with three independent packings of the reference set for the run-to-run scatter.
 #
 #   bench/screening.sh [--runs DIR] [--results DIR] [--np N] [--only "VARIANT ..."] [--list]
+#                      [--no-run]
 #
 # Variants (name: what differs from the reference, seed 4711):
 #   ref-s4711 ref-s1 ref-s2   the reference set, packings filled with seeds 4711, 1 and 2
@@ -40,6 +41,9 @@
 # Resumable: a finished run (DIR/<variant>/half/kc<kc>/scene.env) is not run again, and an
 # interrupted one continues from its last restart file; a finished run is analysed (with
 # bench/analyse-run.sh, into RESULTS/<variant>/kc<kc>/) when its analysis is missing or older.
+# A run that stopped at the end of a segment (--var segment_angle, exit 3), or any unfinished run
+# with --no-run (which starts nothing), is analysed as far as it got, from its partial folder (its
+# scene.env says shear_finished=0); the same command without --no-run continues it.
 # Then RESULTS/compare.md and compare.csv (sbtool compare: every variant against the mean and
 # standard deviation of the ref-s* packings, and the variants on a reference packing as paired
 # differences from that run, also against the rms of those of dt25 and long, which should change
@@ -53,6 +57,7 @@ runs=$root/out/screening
 results=$root/bench/results/screening
 np=2
 only=
+no_run=
 all_variants="ref-s4711 ref-s1 ref-s2 base-floor-s4711 base-floor-s1 base-floor-s2 range-s4711 range-s1 range-s2 spring luding dt25 kp110 kp110-s1 kp110-s2 kp110-kc75-s1 kp110-kc75-s2 rate2 rate1 long sparse-profile count stiff-floor fill-s4711 fill-s1 fill-s2 rate0.16"
 while [[ $# -gt 0 ]]; do
   case $1 in
@@ -60,6 +65,7 @@ while [[ $# -gt 0 ]]; do
     --results) results=${2:?}; shift 2 ;;
     --np) np=${2:?}; shift 2 ;;
     --only) only=${2:?}; shift 2 ;;
+    --no-run) no_run=1; shift ;;
     --list) echo "$all_variants"; exit 0 ;;
     *) echo "screening: unknown argument '$1'" >&2; exit 2 ;;
   esac
@@ -136,13 +142,28 @@ for v in $variants; do
       mkdir -p "$results/$v" && ln -sfn "../$runv/kc0" "$dest"
       continue
     fi
+    partial=
     if [[ ! -f $run/scene.env ]]; then
+      rc=3
       # shellcheck disable=SC2086
-      "$root/inputs/run-scene" "${base[@]}" --kc "$kc" $k --out "$runs/$runv" ||
-        { echo "screening: $v kc = $kc failed" >&2; failed=1; continue; }
+      [[ -n $no_run ]] || { rc=0; "$root/inputs/run-scene" "${base[@]}" --kc "$kc" $k --out "$runs/$runv" || rc=$?; }
+      if [[ $rc -eq 3 ]]; then
+        # unfinished: analysed as far as it got, if it got anywhere
+        # shellcheck disable=SC2086
+        run=$("$root/inputs/run-scene" "${base[@]}" --kc "$kc" $k --out "$runs/$runv" --partial-path)
+        [[ -f $run/scene.env ]] || continue
+        partial=1
+        echo "screening: $v kc = $kc unfinished, analysed as far as it got ($run)" >&2
+      elif [[ $rc -ne 0 ]]; then
+        echo "screening: $v kc = $kc failed" >&2
+        failed=1
+        continue
+      fi
     fi
     if [[ ! -f $dest/fit.json || $run/scene.env -nt $dest/fit.json ]]; then
       "$here/analyse-run.sh" "$run" "$dest" ${analysis[@]+"${analysis[@]}"} || { echo "screening: analysis of $v kc = $kc failed" >&2; failed=1; }
+      # the windows loop below takes finished runs only
+      [[ -z $partial ]] || sbtool_windows "$run" "$dest" || true
     fi
   done
 done

@@ -1,0 +1,111 @@
+#!/usr/bin/env bash
+# The rotation rate down to the paper's text (0.01 rad/s) on a scene small enough to afford it:
+# the paper's set at kc = 0 and at a kc of Bo about 2.8, the rates in turn on one packing, and
+# the reference rate (4 x 2 pi 0.01 rad/s, the decks' default) on three packings for the
+# scatter. At half scale a run at 0.01 rad/s costs about 3 hours here; at scale 1/3 (the small
+# scene) about an hour for 0.4 rad.
+#
+#   bench/rate-study.sh [--scene small] [--kc "0 33"] [--seeds "4711 1 2"]
+#                       [--rates "0.159154943091895 1"] [--angle 0.4] [--np 2]
+#                       [--runs DIR] [--results DIR]
+#
+# --rates: the speedups of the variants (the decks' `speedup`: the rotation in units of
+# 2 pi 0.01 rad/s; 0.159154943091895 is 0.01 rad/s), each sheared on the first seed's packing.
+# The reference (speedup 4) runs on every seed's packing. kc = 33 N/m gives Bo about 2.9 at
+# scale 1/3 (the Bond number grows as the cell's pressure falls: kc = 50 gives 2.9 at 1/2).
+# A variant's kc run side by side, each on np / (number of kc) ranks: two 1-rank runs do more
+# work than one 2-rank run (2 ranks over 1 is 1.65 on the half scene).
+# Every run writes a snapshot every 0.1 rad (the mean overlap per window).
+# Resumable: a finished run (RUNS/<variant>/<scene>/kc<kc>/scene.env) is not run again, an
+# interrupted one continues from its last restart file; a run is analysed (bench/analyse-run.sh
+# into RESULTS/<variant>/kc<kc>/, and sbtool windows) when its analysis is missing or older.
+# Then RESULTS/compare.md and compare.csv: sbtool compare, every rate against the mean and sd of
+# the reference packings and paired with the reference run on its packing; RESULTS/command.txt.
+# Defaults: --runs out/rate-<scene>, --results bench/results/rate-<scene>. Exit 1 if a run failed.
+set -euo pipefail
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
+root=$(cd "$here/.." && pwd)
+scene=small kcs="0 33" seeds="4711 1 2" rates="0.159154943091895 1" angle=0.4 np=2 runs= results=
+die() { echo "rate-study: $*" >&2; exit 2; }
+args=("$@")
+while [[ $# -gt 0 ]]; do
+  case $1 in
+    --scene) scene=${2:?}; shift 2 ;;
+    --kc) kcs=${2:?}; shift 2 ;;
+    --seeds) seeds=${2:?}; shift 2 ;;
+    --rates) rates=${2:?}; shift 2 ;;
+    --angle) angle=${2:?}; shift 2 ;;
+    --np) np=${2:?}; shift 2 ;;
+    --runs) runs=${2:?}; shift 2 ;;
+    --results) results=${2:?}; shift 2 ;;
+    *) die "unknown argument '$1'" ;;
+  esac
+done
+number='^[0-9]*\.?[0-9]+$'
+for x in $kcs $rates $angle; do [[ $x =~ $number ]] || die "'$x' is not a non-negative number"; done
+for s in $seeds; do [[ $s =~ ^[0-9]+$ ]] || die "seed '$s' is not a positive integer"; done
+[[ $np =~ ^[1-9][0-9]*$ ]] || die "--np '$np' is not a positive integer"
+read -ra kc_list <<<"$kcs"
+read -ra seed_list <<<"$seeds"
+[[ ${#kc_list[@]} -ge 2 ]] || die "--kc needs two or more values (the response is lowest to highest)"
+[[ ${#seed_list[@]} -ge 2 ]] || die "--seeds needs two or more packings (the scatter)"
+runs=$(realpath -m "${runs:-$root/out/rate-$scene}")
+results=$(realpath -m "${results:-$root/bench/results/rate-$scene}")
+mkdir -p "$runs" "$results"
+source "$root/tools/toolchain.sh"
+need_sbtool
+sbtool=$SBTOOL
+
+shear=(--scene "$scene" --var angle="$angle" --var snapshot_every=0.1)
+packing_of() { "$root/inputs/run-scene" --scene "$scene" --np "$np" --var seed="$1" --fill-only --out "$runs"; }
+
+# variant name, seed, speedup: the slow rates first (the long pole), then the references
+variants=()
+for r in $rates; do variants+=("rate$r:${seed_list[0]}:$r"); done
+for s in "${seed_list[@]}"; do variants+=("ref-s$s:$s:4"); done
+
+failed=0
+for entry in "${variants[@]}"; do
+  IFS=: read -r v seed speedup <<<"$entry"
+  packing=$(packing_of "$seed") || { echo "rate-study: the fill of seed $seed failed" >&2; exit 1; }
+  todo=()
+  for kc in "${kc_list[@]}"; do [[ -f $runs/$v/$scene/kc$kc/scene.env ]] || todo+=("$kc"); done
+  if [[ ${#todo[@]} -gt 0 ]]; then
+    ranks=$((np / ${#todo[@]}))
+    ((ranks >= 1)) || ranks=1
+    pids=()
+    for kc in "${todo[@]}"; do
+      "$root/inputs/run-scene" "${shear[@]}" --np "$ranks" --kc "$kc" --packing "$packing" \
+        --var speedup="$speedup" --out "$runs/$v" >"$runs/$v-kc$kc.log" 2>&1 &
+      pids+=($!)
+    done
+    for i in "${!pids[@]}"; do
+      wait "${pids[$i]}" || { echo "rate-study: $v kc = ${todo[$i]} failed (see $runs/$v-kc${todo[$i]}.log)" >&2; failed=1; }
+    done
+  fi
+  for kc in "${kc_list[@]}"; do
+    run=$runs/$v/$scene/kc$kc dest=$results/$v/kc$kc
+    [[ -f $run/scene.env ]] || continue
+    if [[ ! -f $dest/fit.json || $run/scene.env -nt $dest/fit.json ]]; then
+      "$here/analyse-run.sh" "$run" "$dest" || { echo "rate-study: analysis of $v kc = $kc failed" >&2; failed=1; continue; }
+      sbtool_windows "$run" "$dest" || true
+    fi
+  done
+done
+
+refs=() others=() paired=()
+for s in "${seed_list[@]}"; do [[ -d $results/ref-s$s/kc0 ]] && refs+=(--reference "$results/ref-s$s"); done
+for r in $rates; do
+  [[ -d $results/rate$r/kc0 ]] || continue
+  others+=(--in "$results/rate$r") paired+=(--paired "rate$r=ref-s${seed_list[0]}")
+done
+if [[ ${#refs[@]} -ge 4 ]]; then
+  "$sbtool" compare "${refs[@]}" ${others[@]+"${others[@]}"} ${paired[@]+"${paired[@]}"} \
+    --markdown "$results/compare.md" --csv "$results/compare.csv" >/dev/null
+fi
+{
+  printf 'bench/rate-study.sh'
+  [[ ${#args[@]} -eq 0 ]] || printf ' %q' "${args[@]}"
+  echo
+} >"$results/command.txt"
+exit "$failed"
