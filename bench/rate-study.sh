@@ -1,31 +1,32 @@
 #!/usr/bin/env bash
 # The rotation rate down to the paper's text (0.01 rad/s) on a scene small enough to afford it:
-# the paper's set at kc = 0 and at a kc of Bo about 2.8, the rates in turn on one packing, and
-# the reference rate (4 x 2 pi 0.01 rad/s, the decks' default) on three packings for the
-# scatter. At half scale a run at 0.01 rad/s costs about 3 hours here; at scale 1/3 (the small
-# scene) about an hour for 0.4 rad.
+# the paper's set at kc = 0 and at a kc of Bo about 2.5-3, every rate on the same three packings,
+# so that each rate's cohesion response has its own scatter. At half scale one run at 0.01 rad/s
+# costs about 3 hours here; at scale 1/3 (the small scene) half an hour for 0.4 rad.
 #
 #   bench/rate-study.sh [--scene small] [--kc "0 33"] [--seeds "4711 1 2"]
-#                       [--rates "0.159154943091895 1"] [--angle 0.4] [--np 2]
-#                       [--runs DIR] [--results DIR]
+#                       [--rates "2 1 0.159154943091895"] [--angle 0.4] [--np 2]
+#                       [--runs DIR] [--results DIR] [--no-run]
 #
 # --rates: the speedups of the variants (the decks' `speedup`: the rotation in units of
-# 2 pi 0.01 rad/s; 0.159154943091895 is 0.01 rad/s), each sheared on the first seed's packing.
-# The reference (speedup 4) runs on every seed's packing. kc = 33 N/m gives Bo about 2.9 at
-# scale 1/3 (the Bond number grows as the cell's pressure falls: kc = 50 gives 2.9 at 1/2).
+# 2 pi 0.01 rad/s; 0.159154943091895 is 0.01 rad/s), besides the reference's 4 (the decks'
+# default). Variant names: ref-s<seed> (speedup 4) and rate<speedup, 2 digits>-s<seed>, e.g.
+# rate0.16-s1; each rate's runs are paired with the reference run on their packing, and the
+# pairs pooled over the seeds (sbtool compare). kc = 33 N/m gives Bo about 2.4 at scale 1/3.
 # A variant's kc run side by side, each on np / (number of kc) ranks: two 1-rank runs do more
 # work than one 2-rank run (2 ranks over 1 is 1.65 on the half scene).
 # Every run writes a snapshot every 0.1 rad (the mean overlap per window).
 # Resumable: a finished run (RUNS/<variant>/<scene>/kc<kc>/scene.env) is not run again, an
 # interrupted one continues from its last restart file; a run is analysed (bench/analyse-run.sh
 # into RESULTS/<variant>/kc<kc>/, and sbtool windows) when its analysis is missing or older.
-# Then RESULTS/compare.md and compare.csv: sbtool compare, every rate against the mean and sd of
-# the reference packings and paired with the reference run on its packing; RESULTS/command.txt.
+# --no-run starts nothing: it analyses the finished runs and compares them.
+# Then RESULTS/compare.md and compare.csv: sbtool compare, every variant against the mean and sd
+# of the reference packings, and the pooled paired differences; RESULTS/command.txt.
 # Defaults: --runs out/rate-<scene>, --results bench/results/rate-<scene>. Exit 1 if a run failed.
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 root=$(cd "$here/.." && pwd)
-scene=small kcs="0 33" seeds="4711 1 2" rates="0.159154943091895 1" angle=0.4 np=2 runs= results=
+no_run= scene=small kcs="0 33" seeds="4711 1 2" rates="2 1 0.159154943091895" angle=0.4 np=2 runs= results=
 die() { echo "rate-study: $*" >&2; exit 2; }
 args=("$@")
 while [[ $# -gt 0 ]]; do
@@ -38,6 +39,7 @@ while [[ $# -gt 0 ]]; do
     --np) np=${2:?}; shift 2 ;;
     --runs) runs=${2:?}; shift 2 ;;
     --results) results=${2:?}; shift 2 ;;
+    --no-run) no_run=1; shift ;;
     *) die "unknown argument '$1'" ;;
   esac
 done
@@ -59,18 +61,21 @@ sbtool=$SBTOOL
 shear=(--scene "$scene" --var angle="$angle" --var snapshot_every=0.1)
 packing_of() { "$root/inputs/run-scene" --scene "$scene" --np "$np" --var seed="$1" --fill-only --out "$runs"; }
 
-# variant name, seed, speedup: the slow rates first (the long pole), then the references
+name_of() { printf 'rate%.2g' "$1"; }
+# variant name, seed, speedup: the references first, then the rates as given (fastest first)
 variants=()
-for r in $rates; do variants+=("rate$r:${seed_list[0]}:$r"); done
 for s in "${seed_list[@]}"; do variants+=("ref-s$s:$s:4"); done
+for r in $rates; do
+  for s in "${seed_list[@]}"; do variants+=("$(name_of "$r")-s$s:$s:$r"); done
+done
 
 failed=0
 for entry in "${variants[@]}"; do
   IFS=: read -r v seed speedup <<<"$entry"
-  packing=$(packing_of "$seed") || { echo "rate-study: the fill of seed $seed failed" >&2; exit 1; }
   todo=()
-  for kc in "${kc_list[@]}"; do [[ -f $runs/$v/$scene/kc$kc/scene.env ]] || todo+=("$kc"); done
+  for kc in "${kc_list[@]}"; do [[ -n $no_run || -f $runs/$v/$scene/kc$kc/scene.env ]] || todo+=("$kc"); done
   if [[ ${#todo[@]} -gt 0 ]]; then
+    packing=$(packing_of "$seed") || { echo "rate-study: the fill of seed $seed failed" >&2; exit 1; }
     ranks=$((np / ${#todo[@]}))
     ((ranks >= 1)) || ranks=1
     pids=()
@@ -96,16 +101,20 @@ done
 refs=() others=() paired=()
 for s in "${seed_list[@]}"; do [[ -d $results/ref-s$s/kc0 ]] && refs+=(--reference "$results/ref-s$s"); done
 for r in $rates; do
-  [[ -d $results/rate$r/kc0 ]] || continue
-  others+=(--in "$results/rate$r") paired+=(--paired "rate$r=ref-s${seed_list[0]}")
+  for s in "${seed_list[@]}"; do
+    v=$(name_of "$r")-s$s
+    [[ -d $results/$v/kc0 && -d $results/ref-s$s/kc0 ]] || continue
+    others+=(--in "$results/$v") paired+=(--paired "$v=ref-s$s")
+  done
 done
 if [[ ${#refs[@]} -ge 4 ]]; then
   "$sbtool" compare "${refs[@]}" ${others[@]+"${others[@]}"} ${paired[@]+"${paired[@]}"} \
     --markdown "$results/compare.md" --csv "$results/compare.csv" >/dev/null
 fi
+# the command that makes the whole study (--no-run left out: finished runs are kept)
 {
   printf 'bench/rate-study.sh'
-  [[ ${#args[@]} -eq 0 ]] || printf ' %q' "${args[@]}"
+  for a in ${args[@]+"${args[@]}"}; do [[ $a == --no-run ]] || printf ' %q' "$a"; done
   echo
 } >"$results/command.txt"
 exit "$failed"

@@ -5,7 +5,7 @@
 # scale), with three independent packings of the reference set for the run-to-run scatter.
 #
 #   bench/screening.sh [--runs DIR] [--results DIR] [--np N] [--only "VARIANT ..."] [--list]
-#                      [--no-run]
+#                      [--no-run] [--side-by-side] [--segment-angle RAD]
 #
 # Variants (name: what differs from the reference, seed 4711):
 #   ref-s4711 ref-s1 ref-s2   the reference set, packings filled with seeds 4711, 1 and 2
@@ -20,6 +20,7 @@
 #   rate2                     rotation 2 x 2 pi 0.01 rad/s (2 times slower, 2 times the steps)
 #   rate1                     rotation 2 pi 0.01 rad/s (4 times slower, 4 times the steps)
 #   rate0.16                  rotation 0.01 rad/s, the paper's text (25 times the steps)
+#   rate1-s1 rate1-s2         rate1 on the packings of seeds 1 and 2 (its scatter)
 #   long                      1.5 rad instead of 0.5
 #   sparse-profile            the velocity profile sampled about 100 times per block (the decks'
 #                             default now) instead of every 10 steps: the same trajectory
@@ -44,6 +45,11 @@
 # A run that stopped at the end of a segment (--var segment_angle, exit 3), or any unfinished run
 # with --no-run (which starts nothing), is analysed as far as it got, from its partial folder (its
 # scene.env says shear_finished=0); the same command without --no-run continues it.
+# --side-by-side runs a variant's kc at once, each on np / 2 ranks (two 1-rank runs do more work
+# than one 2-rank run: 2 ranks over 1 is 1.65 on this scene); the trajectories are another
+# realization of the same runs, not the same digits.
+# --segment-angle RAD: each run stops after at most RAD rad of rotation now (run-scene's
+# segment_angle, exit 3) and is analysed as far as it got; the same command continues it.
 # Then RESULTS/compare.md and compare.csv (sbtool compare: every variant against the mean and
 # standard deviation of the ref-s* packings, and the variants on a reference packing as paired
 # differences from that run, also against the rms of those of dt25 and long, which should change
@@ -58,7 +64,9 @@ results=$root/bench/results/screening
 np=2
 only=
 no_run=
-all_variants="ref-s4711 ref-s1 ref-s2 base-floor-s4711 base-floor-s1 base-floor-s2 range-s4711 range-s1 range-s2 spring luding dt25 kp110 kp110-s1 kp110-s2 kp110-kc75-s1 kp110-kc75-s2 rate2 rate1 long sparse-profile count stiff-floor fill-s4711 fill-s1 fill-s2 rate0.16"
+side_by_side=
+segment=()
+all_variants="ref-s4711 ref-s1 ref-s2 base-floor-s4711 base-floor-s1 base-floor-s2 range-s4711 range-s1 range-s2 spring luding dt25 kp110 kp110-s1 kp110-s2 kp110-kc75-s1 kp110-kc75-s2 rate2 rate1 long sparse-profile count stiff-floor fill-s4711 fill-s1 fill-s2 rate0.16 rate1-s1 rate1-s2"
 while [[ $# -gt 0 ]]; do
   case $1 in
     --runs) runs=${2:?}; shift 2 ;;
@@ -66,6 +74,8 @@ while [[ $# -gt 0 ]]; do
     --np) np=${2:?}; shift 2 ;;
     --only) only=${2:?}; shift 2 ;;
     --no-run) no_run=1; shift ;;
+    --side-by-side) side_by_side=1; shift ;;
+    --segment-angle) segment=(--var "segment_angle=${2:?}"); shift 2 ;;
     --list) echo "$all_variants"; exit 0 ;;
     *) echo "screening: unknown argument '$1'" >&2; exit 2 ;;
   esac
@@ -78,8 +88,9 @@ variants=${only:-$all_variants}
 study_fill=(--var fill_dt_frac=25 --var drop_skin=0.3 --var settle_tol=1e-3 --var cut_tol=1e-2)
 base=(--scene half --np "$np" --var dt_frac=12.5 --var profile_nevery=10 --var floor_k=0 "${study_fill[@]}")
 
-# the reference packing (seed 4711), shared by the variants that change only the shear
-ref_packing() { "$root/inputs/run-scene" "${base[@]}" --var seed=4711 --fill-only --out "$runs/ref-s4711"; }
+# the reference packing of a seed (4711 unless given): ref-s<seed>'s, shared by the variants
+# that change only the shear
+ref_packing() { "$root/inputs/run-scene" "${base[@]}" --var seed="${1:-4711}" --fill-only --out "$runs/ref-s${1:-4711}"; }
 
 knobs() {
   case $1 in
@@ -92,6 +103,7 @@ knobs() {
     dt25) echo "--packing $(ref_packing) --var dt_frac=25" ;;
     rate2) echo "--packing $(ref_packing) --var speedup=2" ;;
     rate1) echo "--packing $(ref_packing) --var speedup=1" ;;
+    rate1-s*) echo "--packing $(ref_packing "${1#rate1-s}") --var speedup=1" ;;
     rate0.16) echo "--packing $(ref_packing) --var speedup=0.159154943091895" ;;
     long) echo "--packing $(ref_packing) --var angle=1.5" ;;
     sparse-profile) echo "--packing $(ref_packing) --var profile_nevery=0" ;;
@@ -130,6 +142,30 @@ for v in $variants; do
   runv=$(reanalysed "$v")
   [[ -n $runv ]] || runv=$(runs_of "$v")
   runv=${runv:-$v}
+  # the runs first (side by side with --side-by-side), then their analyses
+  ranks=$np
+  [[ -z $side_by_side ]] || ranks=$(((np + 1) / 2))
+  declare -A rc=()
+  pids=()
+  for kc in $(kcs_of "$v"); do
+    run=$runs/$runv/half/kc$kc
+    # done, or the kc = 0 run of the variant whose runs these are (linked below)
+    [[ -f $run/scene.env || ($kc == 0 && -n $(runs_of "$v") && -d $results/$runv/kc0) ]] && continue
+    rc[$kc]=3
+    [[ -z $no_run ]] || continue
+    # shellcheck disable=SC2086
+    if [[ -n $side_by_side ]]; then
+      "$root/inputs/run-scene" "${base[@]}" --np "$ranks" --kc "$kc" $k ${segment[@]+"${segment[@]}"} --out "$runs/$runv" &
+      pids+=("$kc:$!")
+    else
+      rc[$kc]=0
+      "$root/inputs/run-scene" "${base[@]}" --kc "$kc" $k ${segment[@]+"${segment[@]}"} --out "$runs/$runv" || rc[$kc]=$?
+    fi
+  done
+  for p in ${pids[@]+"${pids[@]}"}; do
+    rc[${p%%:*}]=0
+    wait "${p#*:}" || rc[${p%%:*}]=$?
+  done
   for kc in $(kcs_of "$v"); do
     case $v in
       base-floor-s*) analysis=(--base floor) ;;
@@ -143,22 +179,17 @@ for v in $variants; do
       continue
     fi
     partial=
-    if [[ ! -f $run/scene.env ]]; then
-      rc=3
+    if [[ -n ${rc[$kc]:-} && ${rc[$kc]} -eq 3 ]]; then
+      # unfinished: analysed as far as it got, if it got anywhere
       # shellcheck disable=SC2086
-      [[ -n $no_run ]] || { rc=0; "$root/inputs/run-scene" "${base[@]}" --kc "$kc" $k --out "$runs/$runv" || rc=$?; }
-      if [[ $rc -eq 3 ]]; then
-        # unfinished: analysed as far as it got, if it got anywhere
-        # shellcheck disable=SC2086
-        run=$("$root/inputs/run-scene" "${base[@]}" --kc "$kc" $k --out "$runs/$runv" --partial-path)
-        [[ -f $run/scene.env ]] || continue
-        partial=1
-        echo "screening: $v kc = $kc unfinished, analysed as far as it got ($run)" >&2
-      elif [[ $rc -ne 0 ]]; then
-        echo "screening: $v kc = $kc failed" >&2
-        failed=1
-        continue
-      fi
+      run=$("$root/inputs/run-scene" "${base[@]}" --kc "$kc" $k --out "$runs/$runv" --partial-path)
+      [[ -f $run/scene.env ]] || continue
+      partial=1
+      echo "screening: $v kc = $kc unfinished, analysed as far as it got ($run)" >&2
+    elif [[ -n ${rc[$kc]:-} && ${rc[$kc]} -ne 0 ]]; then
+      echo "screening: $v kc = $kc failed" >&2
+      failed=1
+      continue
     fi
     if [[ ! -f $dest/fit.json || $run/scene.env -nt $dest/fit.json ]]; then
       "$here/analyse-run.sh" "$run" "$dest" ${analysis[@]+"${analysis[@]}"} || { echo "screening: analysis of $v kc = $kc failed" >&2; failed=1; }
@@ -166,6 +197,7 @@ for v in $variants; do
       [[ -z $partial ]] || sbtool_windows "$run" "$dest" || true
     fi
   done
+  unset rc
 done
 # the table of effects against the scatter of the reference packings (all variants analysed so far)
 refs=() others=() paired=()
@@ -183,6 +215,7 @@ for d in "$results"/*/; do
     kp110-s*) r=ref-s${v#kp110-s} ;;
     kp110-kc75-s*) r=ref-s${v#kp110-kc75-s} ;; # at about the reference's Bo
     fill-s*) r=ref-s${v#fill-s} ;; # another fill of the same seed
+    rate1-s*) r=ref-s${v#rate1-s} ;;
   esac
   [[ -z $r ]] || paired+=(--paired "$v=$r")
 done
