@@ -21,10 +21,10 @@
 #   rate1                     rotation 2 pi 0.01 rad/s (4 times slower, 4 times the steps)
 #   rate0.16                  rotation 0.01 rad/s, the paper's text (25 times the steps)
 #   rate1-s1 rate1-s2         rate1 on packings of seeds 1 and 2 (its scatter): the decks have
-#                             changed since ref-s1 and ref-s2 were filled (the glue's rule), so
-#                             these are other packings of those seeds (1776 glued bottom grains
-#                             for seed 1, against 1777), and their pairs with ref-s<seed> carry the
-#                             packing scatter of both, as kp110-s* do
+#                             changed since ref-s1 and ref-s2 were filled (the packings' keys
+#                             differ; seed 1 now glues 1776 bottom grains, then 1777), so these
+#                             are other packings of those seeds, and their pairs with ref-s<seed>
+#                             carry the packing scatter of both, as kp110-s* do
 #   long                      1.5 rad instead of 0.5
 #   sparse-profile            the velocity profile sampled about 100 times per block (the decks'
 #                             default now) instead of every 10 steps: the same trajectory
