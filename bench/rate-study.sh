@@ -13,8 +13,9 @@
 # default). Variant names: ref-s<seed> (speedup 4) and rate<speedup, 2 digits>-s<seed>, e.g.
 # rate0.16-s1; each rate's runs are paired with the reference run on their packing, and the
 # pairs pooled over the seeds (sbtool compare). kc = 33 N/m gives Bo about 2.4 at scale 1/3.
-# A variant's kc run side by side, each on np / (number of kc) ranks: two 1-rank runs do more
-# work than one 2-rank run (2 ranks over 1 is 1.65 on the half scene).
+# A variant's kc run side by side, each on np / (number of kc) ranks: two 1-rank runs at once do
+# a little more work than one 2-rank run (bench/results/mpi-speedup-half.txt: each of the pair
+# costs 0.95 of a 1-rank run alone, 2 ranks give 1.95).
 # Every run writes a snapshot every 0.1 rad (the mean overlap per window).
 # Resumable: a finished run (RUNS/<variant>/<scene>/kc<kc>/scene.env) is not run again, an
 # interrupted one continues from its last restart file; a run is analysed (bench/analyse-run.sh
