@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # The rotation rate down to the paper's text (0.01 rad/s) on a scene small enough to afford it:
-# the paper's set at kc = 0 and at a kc of Bo about 2.5-3, every rate on the same three packings,
-# so that each rate's cohesion response has its own scatter. At half scale one run at 0.01 rad/s
-# costs about 3 hours here; at scale 1/3 (the small scene) half an hour for 0.4 rad.
+# the paper's set at kc = 0 and at a kc of Bo about 2.4-3.1, every rate on the same three
+# packings, so that each rate's cohesion response has its own scatter. At half scale the two kc
+# of one packing at 0.01 rad/s take about 2.6 hours here side by side (6.3 times the 1500 s of
+# each 1x run, bench/results/screening/rate1-s*/kc*/scene.env); at scale 1/3 (the small scene)
+# half an hour for 0.4 rad.
 #
 #   bench/rate-study.sh [--scene small] [--kc "0 33"] [--seeds "4711 1 2"]
 #                       [--rates "2 1 0.159154943091895"] [--angle 0.4] [--np 2]
@@ -12,7 +14,8 @@
 # 2 pi 0.01 rad/s; 0.159154943091895 is 0.01 rad/s), besides the reference's 4 (the decks'
 # default). Variant names: ref-s<seed> (speedup 4) and rate<speedup, 2 digits>-s<seed>, e.g.
 # rate0.16-s1; each rate's runs are paired with the reference run on their packing, and the
-# pairs pooled over the seeds (sbtool compare). kc = 33 N/m gives Bo about 2.4 at scale 1/3.
+# pairs pooled over the seeds (sbtool compare). kc = 33 N/m gives Bo 2.4-3.1 at scale 1/3
+# (bench/results/rate-small/*/kc33/bond.txt).
 # A variant's kc run side by side, each on np / (number of kc) ranks: two 1-rank runs at once do
 # a little more work than one 2-rank run (bench/results/mpi-speedup-half.txt: each of the pair
 # costs 0.95 of a 1-rank run alone, 2 ranks give 1.95).
@@ -99,12 +102,14 @@ for entry in "${variants[@]}"; do
   done
 done
 
+# a variant counts once its lowest kc is analysed
+low=kc${kc_list[0]}
 refs=() others=() paired=()
-for s in "${seed_list[@]}"; do [[ -d $results/ref-s$s/kc0 ]] && refs+=(--reference "$results/ref-s$s"); done
+for s in "${seed_list[@]}"; do [[ -d $results/ref-s$s/$low ]] && refs+=(--reference "$results/ref-s$s"); done
 for r in $rates; do
   for s in "${seed_list[@]}"; do
     v=$(name_of "$r")-s$s
-    [[ -d $results/$v/kc0 && -d $results/ref-s$s/kc0 ]] || continue
+    [[ -d $results/$v/$low && -d $results/ref-s$s/$low ]] || continue
     others+=(--in "$results/$v") paired+=(--paired "$v=ref-s$s")
   done
 done
