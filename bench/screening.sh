@@ -49,7 +49,7 @@
 # A run that stopped at the end of a segment (--var segment_angle, exit 3), or any unfinished run
 # with --no-run (which starts nothing), is analysed as far as it got, from its partial folder (its
 # scene.env says shear_finished=0); the same command without --no-run continues it.
-# --side-by-side runs a variant's kc at once, each on np / 2 ranks: two 1-rank runs at once do a
+# --side-by-side runs a variant's kc at once, each on (np + 1) / 2 ranks: two 1-rank runs at once do a
 # little more work than one 2-rank run (bench/results/mpi-speedup-half.txt: each of the pair
 # costs 0.95 of a 1-rank run alone, 2 ranks give 1.95); the trajectories are another
 # realization of the same runs, not the same digits.
