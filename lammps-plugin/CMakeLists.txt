@@ -24,6 +24,8 @@ function(luding_plugin target dir march)
   set_target_properties(${target} PROPERTIES PREFIX "" SUFFIX ".so" OUTPUT_NAME ludingplugin
     CXX_VISIBILITY_PRESET default
     LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/${dir})
+  # sqrt and friends inline, without the branch and call that only set errno: the same results
+  target_compile_options(${target} PRIVATE -fno-math-errno)
   if(march)
     target_compile_options(${target} PRIVATE -march=${march})
   endif()

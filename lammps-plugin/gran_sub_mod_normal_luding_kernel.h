@@ -44,6 +44,9 @@ namespace Granular_NS {
       int branch;      // which part of the law applies
     };
 
+    // min() of two overlaps that are never NaN: std::fmin's NaN rule makes it a library call
+    static double least(double a, double b) { return a < b ? a : b; }
+
     // relative band (of k2 delta) within which a force on the k2 line counts as on the adhesive one
     static constexpr double ADHESIVE_TOLERANCE = 1.0e-10;
 
@@ -64,7 +67,7 @@ namespace Granular_NS {
     // k2(dm) = k1 + (kp - k1) min(dm, delta*) / delta*
     double k2(double dmax, double dstar) const
     {
-      return k1 + (kp - k1) * std::fmin(dmax, dstar) / dstar;
+      return k1 + (kp - k1) * least(dmax, dstar) / dstar;
     }
 
     // pull-off force -kc delta_min, delta_min = (k2 - k1) min(dm, delta*) / (k2 + kc)
@@ -72,7 +75,7 @@ namespace Granular_NS {
     {
       const double dstar = plastic_limit(a12);
       const double k2m = k2(dmax, dstar);
-      return -kc * (k2m - k1) * std::fmin(dmax, dstar) / (k2m + kc);
+      return -kc * (k2m - k1) * least(dmax, dstar) / (k2m + kc);
     }
 
     State evaluate(double delta, double dmax, double a12) const
@@ -92,7 +95,7 @@ namespace Granular_NS {
       if (delta >= dmax) return {k1 * delta, dmax, LOADING};
 
       // un-/reloading: f = k2 (delta - delta0), delta0 = (1 - k1/k2) min(dm, delta*)
-      const double dm = std::fmin(dmax, dstar);
+      const double dm = least(dmax, dstar);
       const double k2m = k1 + (kp - k1) * dm / dstar;
       const double fhys = k2m * (delta - (1.0 - k1 / k2m) * dm);
       // a contact left on the adhesive line by the previous step stays adhesive despite round-off

@@ -226,7 +226,11 @@ bool PairGranularPlugin::setup_fast_path()
    - atom i's force and torque stay in locals over its neighbours (added to
      in the same order, so the sums are the same);
    - the per-type-pair coefficients are flattened and looked up once per pair,
-     with delta* / a12 of the law among them (a division less per contact).
+     with delta* / a12 of the law among them (a division less per contact);
+   - no branch that goes either way from one pair to the next: whether a pair
+     just opened and whether a viscous contact slides are computed, not
+     branched on (together with -fno-math-errno, 15 % less pair time for the
+     decks' default set, bench/results/contact-models-branchless-np1.txt).
 ------------------------------------------------------------------------- */
 
 void PairGranularPlugin::compute_fast(int eflag, int vflag)
@@ -303,7 +307,9 @@ void PairGranularPlugin::compute_fast(int eflag, int vflag)
       // what pass 2 reads of j: requested now, so that the misses of all neighbours overlap
       __builtin_prefetch(&mot[j], 1);
       __builtin_prefetch(reinterpret_cast<const char *>(&mot[j]) + sizeof(FastMotion) - 1, 1);
-      if (!contact && touch[jj]) {    // a contact that just opened: its history goes
+      // a contact that just opened: its history goes. Tested with & (one rarely taken branch),
+      // not && (a branch on the contact test, which goes either way from one neighbour to the next)
+      if (touch[jj] & (contact ^ 1)) {
         touch[jj] = 0;
         double *history = &allhistory[size_hist * jj];
         for (int k = 0; k < size_hist; k++) history[k] = 0.0;
@@ -359,16 +365,15 @@ void PairGranularPlugin::compute_fast(int eflag, int vflag)
       const double damp = c.xt * damp_prefactor;
       const double Fscrit = Fncrit * c.mu;
       if (!c.tangential_history) {
-        // tangential force: linear_nohistory, viscous up to the Coulomb limit. A contact below
-        // the limit (nearly all of them) needs neither |v_t| nor the division by it: the force is
-        // -damp v_t, which the generic path's MIN(Fscrit, damp |v_t|) / |v_t| gives to an ulp
+        // tangential force: linear_nohistory, viscous up to the Coulomb limit:
+        // -min(damp, Fscrit / |v_t|) v_t, the generic path's MIN(Fscrit, damp |v_t|) / |v_t| to
+        // an ulp. Without a branch: at mu = 0.01 sliding and sticking contacts alternate, and a
+        // mispredicted branch costs more than the square root and division it would save
         const double vrel2 = lensq3(vtr);
-        if (damp * damp * vrel2 <= Fscrit * Fscrit) {
-          scale3(-damp, vtr, fs);
-        } else {
-          const double vrel = sqrt(vrel2);
-          scale3(-Fscrit / vrel, vtr, fs);
-        }
+        const double vrel = sqrt(vrel2);
+        const double vrel_safe = vrel2 > 0.0 ? vrel : 1.0;    // v_t = 0: any finite factor
+        const double slide = Fscrit / vrel_safe;
+        scale3(-(damp < slide ? damp : slide), vtr, fs);
       } else {
         // tangential force: linear_history
         double *ht = &history[c.tangential_index];
