@@ -24,6 +24,8 @@ while [[ $# -gt 0 ]]; do
   esac
 done
 plugin_builds "plugin-ab: --plugins" "$plugins"
+# each build runs in a folder of its own: a relative --resume is taken from here
+[[ -z $resume || $resume == /* ]] || resume=$PWD/$resume
 end=$(resume_end "$resume" "$angle") ||
   { echo "plugin-ab: --resume '$resume' is not a run's shear.<step>.restart beside its parameters.txt" >&2; exit 2; }
 scale=$(scene_scale "$scene") || exit 2
