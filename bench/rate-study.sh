@@ -51,7 +51,8 @@ number='^[0-9]*\.?[0-9]+$'
 for x in $kcs $rates $angle; do [[ $x =~ $number ]] || die "'$x' is not a non-negative number"; done
 for s in $seeds; do [[ $s =~ ^[0-9]+$ ]] || die "seed '$s' is not a positive integer"; done
 [[ $np =~ ^[1-9][0-9]*$ ]] || die "--np '$np' is not a positive integer"
-read -ra kc_list <<<"$kcs"
+# lowest first: the response is the highest kc against the lowest, whatever order they came in
+read -ra kc_list <<<"$(tr ' ' '\n' <<<"$kcs" | sort -g | tr '\n' ' ')"
 read -ra seed_list <<<"$seeds"
 [[ ${#kc_list[@]} -ge 2 ]] || die "--kc needs two or more values (the response is lowest to highest)"
 [[ ${#seed_list[@]} -ge 2 ]] || die "--seeds needs two or more packings (the scatter)"
