@@ -14,15 +14,16 @@ scene_scale() {
 
 # short_shear DIR RANKS SCALE PACKING KC ANGLE [-var NAME VALUE ...]: in.shear from the packing
 # for ANGLE rad at 4x rotation, without snapshots or restart files, output in DIR/screen.txt.
+# The decks are inputs/split-bottom, or the folder SHEAR_DECKS names (another commit's).
 # Returns LAMMPS's status.
 short_shear() {
   local dir=$1 n=$2 scale=$3 packing=$4 kc=$5 angle=$6
   shift 6
-  local mpi
+  local mpi decks=${SHEAR_DECKS:-$root/inputs/split-bottom}
   mapfile -t mpi < <(mpi_launcher "$n")
   rm -rf "$dir" && mkdir -p "$dir"
-  (cd "$dir" && "${mpi[@]}" "$LMP" -nocite -in "$root/inputs/split-bottom/in.shear" \
-    -var deckdir "$root/inputs/split-bottom" -var scale "$scale" -var speedup 4 \
+  (cd "$dir" && "${mpi[@]}" "$LMP" -nocite -in "$decks/in.shear" \
+    -var deckdir "$decks" -var scale "$scale" -var speedup 4 \
     -var packing "$packing" -var kc "$kc" -var angle "$angle" -var profile_every "$angle" \
     -var snapshot_every 100 -var restart_every 0 "$@" >screen.txt 2>&1)
 }

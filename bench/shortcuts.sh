@@ -5,8 +5,8 @@
 #
 # Shears a packing of the half scene (default: the screening's reference packing, seed 4711,
 # made if missing) by `angle` rad at the paper's set (dt = t_c/12.5) with both shortcuts off,
-# each alone, and both on (the default), interleaved over rounds so that a busy machine slows
-# them alike; prints `sbtool timing --breakdown` against "off" and checks with cmp that every
+# each alone, both on (the default), and the walls' two knobs varied (wall_reach 4, wall_every
+# 20), interleaved over rounds so that a busy machine slows them alike; prints `sbtool timing --breakdown` against "off" and checks with cmp that every
 # variant's last particle snapshot is the one without shortcuts, byte for byte. Writes
 # bench/results/shortcuts-half.txt. Exit 1 if a run failed or a snapshot differs.
 set -euo pipefail
@@ -26,8 +26,9 @@ base=(--scene half --np "$np" --var dt_frac=12.5)
 [[ -n $packing ]] ||
   packing=$("$root/inputs/run-scene" "${base[@]}" --var seed=4711 --fill-only --out "$root/out/screening/ref-s4711")
 declare -A knobs=([off]="--var exclude_glued=0 --var wall_every=0" [glued]="--var wall_every=0"
-  [walls]="--var exclude_glued=0" [on]="")
-order=(off glued walls on)
+  [walls]="--var exclude_glued=0" [reach4]="--var wall_reach=4" [every20]="--var wall_every=20"
+  [on]="")
+order=(off glued walls reach4 every20 on)
 work=$root/out/shortcuts
 rm -rf "$work"
 mkdir -p "$work"
@@ -46,8 +47,10 @@ report=$root/bench/results/shortcuts-half.txt
 status=0
 {
   echo "# bench/shortcuts.sh --kc $kc --angle $angle --rounds $rounds --np $np (packing $(basename "$packing"))"
-  echo "# off: every pair and every mobile grain against each wall; glued: pairs of two glued grains"
-  echo "# left out (exclude_glued); walls: the walls on the grains near them (wall_every 10); on: both"
+  echo "# off: every pair and every mobile grain against each wall and the backstop; glued: pairs of"
+  echo "# two glued grains left out (exclude_glued); walls: the walls and the backstop on the grains"
+  echo "# within 2 a_max of them (wall_reach), renewed every 10 steps (wall_every); on: both;"
+  echo "# reach4: both, the walls' reach 4 a_max (the fill's); every20: both, renewed every 20 steps"
   "$SBTOOL" timing --reference off --breakdown "${logs[@]}"
   echo
   last=$(cd "$work/off-1/half/kc$kc" && ls particles.*.dump | sort -t. -k2 -n | tail -n 1)

@@ -18,14 +18,20 @@ using namespace splitbottom::test;
 
 namespace {
 
-std::string backstop_line()
+// the first line of inputs/split-bottom/in.shear that starts with `start`
+std::string shear_deck_line(const std::string &start)
 {
   std::ifstream in(std::string(SPLITBOTTOM_SOURCE_DIR) + "/inputs/split-bottom/in.shear");
   std::string line;
   while (std::getline(in, line))
-    if (line.rfind("fix floor_stop ", 0) == 0) return line;
-  ADD_FAILURE() << "in.shear has no `fix floor_stop` line";
+    if (line.rfind(start, 0) == 0) return line;
+  ADD_FAILURE() << "in.shear has no `" << start << "` line";
   return "";
+}
+
+std::string backstop_line()
+{
+  return shear_deck_line("fix floor_stop ");
 }
 
 // a_min = 0.733 mm on the floor, a_max = 1.467 mm glued grains (centres 0.1 mm above touching
@@ -60,6 +66,11 @@ neigh_modify delay 0 every 1 check yes
 include ${deckdir}/timestep.lmp
 region wall_bot plane 0 0 0 0 0 1 units box
 fix wall_bot mobile wall/gran/region ${floormodel} region wall_bot
+# the group the backstop acts on, made as walls.lmp makes it for the shear
+)deck" + shear_deck_line("variable wall_reach ") +
+         R"deck(
+region near_bot block INF INF INF INF INF $(v_wall_reach*v_amax) units box
+group near_bot dynamic mobile region near_bot every ${wall_every}
 )deck" + backstop +
          R"deck(
 fix sweep sweeper move linear 0.02 0 0
