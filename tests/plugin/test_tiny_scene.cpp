@@ -417,6 +417,7 @@ TEST(SceneDecks, BadShearKnobStopsTheShear)
        "profile_nevery = -2 must be a whole number"},
       {"long-profile-nevery", "-var profile_nevery 100000000", "exceeds the profile block"},
       {"bad-wall-every", "-var wall_every -1", "wall_every = -1 must be a whole number >= 0"},
+      {"bad-wall-reach", "-var wall_reach 1", "wall_reach = 1 must be > 1"},
       {"bad-skin", "-var skin 0", "skin = 0 must be > 0"},
   };
   for (const auto &[name, knobs, message] : cases) {
