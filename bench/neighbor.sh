@@ -3,7 +3,7 @@
 #
 #   bench/neighbor.sh [--scene half] [--kc 0] [--angle 0.005] [--rounds 2] [--np 2]
 #                     [--skins "0.3 0.6 1.0"] [--packings DIR | --packing FILE]
-#                     [--resume RUN/shear.<step>.restart] [--knob NAME --values "A B ..."]
+#                     [--resume RUN/shear[.<step>].restart] [--knob NAME --values "A B ..."]
 #
 # --knob NAME --values: another shear knob than the skin in its place (e.g. --knob floor_k
 # --values "0 5000": a stiff floor, which holds the grains that reach it at the split, against the
@@ -47,7 +47,7 @@ packing=$(realpath "$packing") # the runs work in their own folders
 end=$angle from=()
 if [[ -n $resume ]]; then
   end=$(resume_end "$resume" "$angle") ||
-    { echo "neighbor: --resume '$resume' is not a run's shear.<step>.restart beside its parameters.txt" >&2; exit 2; }
+    { echo "neighbor: --resume '$resume' is not a run's shear.<step>.restart or shear.restart beside its parameters.txt" >&2; exit 2; }
   from=(-var resuming 1 -var resume "$resume")
 fi
 work=$root/out/neighbor

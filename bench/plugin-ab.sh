@@ -2,7 +2,7 @@
 # Two builds of the plugin, or two versions of the shear deck, side by side on one cell in steady
 # shear: what a kernel change, or a deck change, buys.
 #
-#   bench/plugin-ab.sh --plugins "old=DIR new=DIR" --resume RUN/shear.<step>.restart
+#   bench/plugin-ab.sh --plugins "old=DIR new=DIR" --resume RUN/shear[.<step>].restart
 #                      [--scene paper] [--kc 0] [--angle 0.0036] [--rounds 2] [--np 2] [--result FILE]
 #   bench/plugin-ab.sh --decks "old=DIR new=DIR" --resume ...   (the same, the build's own plugin)
 #
@@ -45,7 +45,7 @@ fi
 # each build runs in a folder of its own: a relative --resume is taken from here
 [[ -z $resume || $resume == /* ]] || resume=$PWD/$resume
 end=$(resume_end "$resume" "$angle") ||
-  { echo "plugin-ab: --resume '$resume' is not a run's shear.<step>.restart beside its parameters.txt" >&2; exit 2; }
+  { echo "plugin-ab: --resume '$resume' is not a run's shear.<step>.restart or shear.restart beside its parameters.txt" >&2; exit 2; }
 scale=$(scene_scale "$scene") || exit 2
 work=$root/out/plugin-ab
 mkdir -p "$work"
