@@ -26,19 +26,11 @@ while [[ $# -gt 0 ]]; do
     *) echo "plugin-ab: unknown argument '$1'" >&2; exit 2 ;;
   esac
 done
-declare -A deck_dir=() build_dir=()
 mode=plugins
 if [[ -n $decks ]]; then
-  mode=decks
   [[ -z $plugins ]] || { echo "plugin-ab: --plugins or --decks, not both" >&2; exit 2; }
-  build_labels=()
-  for d in $decks; do
-    [[ $d == *=* && -f ${d#*=}/in.shear ]] ||
-      { echo "plugin-ab: '$d' is not LABEL=DIR with DIR/in.shear" >&2; exit 2; }
-    build_labels+=("${d%%=*}")
-    deck_dir[${d%%=*}]=$(cd "${d#*=}" && pwd)
-  done
-  [[ ${#build_labels[@]} -ge 2 ]] || { echo "plugin-ab: --decks wants two deck folders or more" >&2; exit 2; }
+  mode=decks
+  labelled_dirs "plugin-ab: --decks" "$decks" in.shear "deck folders"
 else
   plugin_builds "plugin-ab: --plugins" "$plugins"
 fi
@@ -54,7 +46,9 @@ for round in $(seq 1 "$rounds"); do
   for v in "${build_labels[@]}"; do
     dir=$work/$scene-np$np-$v-$round
     # the packing is not read when resuming
-    LAMMPS_PLUGIN_PATH=${build_dir[$v]:-$LAMMPS_PLUGIN_PATH} SHEAR_DECKS=${deck_dir[$v]:-} \
+    if [[ $mode == decks ]]; then plugins_v=$LAMMPS_PLUGIN_PATH decks_v=${build_dir[$v]}
+    else plugins_v=${build_dir[$v]} decks_v=""; fi
+    LAMMPS_PLUGIN_PATH=$plugins_v SHEAR_DECKS=$decks_v \
       short_shear "$dir" "$np" "$scale" "$resume" "$kc" "$end" -var resuming 1 -var resume "$resume" ||
       { tail -n 5 "$dir/screen.txt" >&2; echo "plugin-ab: the run with '$v' failed" >&2; exit 1; }
     logs+=(--log "$v=$dir/screen.txt")

@@ -55,21 +55,25 @@ sbtool_windows() {
     --csv "$dir/windows.csv") >"$dir/windows.txt" 2>&1
 }
 
-# plugin_builds WHO "LABEL=DIR ...": the plugin builds a side-by-side benchmark compares (DIR holds
-# a ludingplugin.so, e.g. a build's plugins/). Sets build_labels (in the order given) and
-# build_dir[LABEL] (absolute); stops with status 2 naming a bad one, or with fewer than two.
-plugin_builds() {
-  local who=$1 p
+# labelled_dirs WHO "LABEL=DIR ..." FILE WHAT: the folders a side-by-side benchmark compares, each
+# holding FILE. Sets build_labels (in the order given) and build_dir[LABEL] (absolute); stops with
+# status 2 naming a bad one, or with fewer than two (WHAT names them).
+labelled_dirs() {
+  local who=$1 file=$3 what=$4 p
   build_labels=()
   declare -gA build_dir=()
   for p in $2; do
-    [[ $p == *=* && -f ${p#*=}/ludingplugin.so ]] ||
-      { echo "$who: '$p' is not LABEL=DIR with DIR/ludingplugin.so" >&2; exit 2; }
+    [[ $p == *=* && -f ${p#*=}/$file ]] ||
+      { echo "$who: '$p' is not LABEL=DIR with DIR/$file" >&2; exit 2; }
     build_labels+=("${p%%=*}")
     build_dir[${p%%=*}]=$(cd "${p#*=}" && pwd)
   done
-  [[ ${#build_labels[@]} -ge 2 ]] || { echo "$who: wants two plugin builds or more" >&2; exit 2; }
+  [[ ${#build_labels[@]} -ge 2 ]] || { echo "$who: wants two $what or more" >&2; exit 2; }
 }
+
+# plugin_builds WHO "LABEL=DIR ...": plugin builds (DIR holds a ludingplugin.so, e.g. a build's
+# plugins/), as labelled_dirs
+plugin_builds() { labelled_dirs "$1" "$2" ludingplugin.so "plugin builds"; }
 
 # bench_packing DIR: the settled packing that bench/held-packing.lmp holds still, made once by
 # bench/packing.lmp into DIR/packing.data (written aside and moved, so an interrupted one is redone)
