@@ -10,7 +10,7 @@ then efficiency and wall time for
 with the measured inputs given on the command line: W (the work that shares out), other1 (Other
 on one rank), c_g (cost per ghost-step, an upper bound) and f(P) (imbalance, bench/decomposition.sh).
 
-  bench/scaling-projection.py --W 0.275 --other1 0.016 --cg 0.77 \
+  bench/scaling-projection.py --W 0.150 --other1 0.0017 --cg 0.155 \
       --grid-imbalance 4:1.004,16:1.21,64:1.56 --slab-imbalance 4:1.0,16:1.001,64:1.004 \
       --parameters bench/results/screening/ref-s4711/kc0/parameters.txt --grains 150865
 
