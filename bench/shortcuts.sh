@@ -1,13 +1,15 @@
 #!/usr/bin/env bash
-# The shear's two shortcuts (in.shear: exclude_glued, wall_every), off and on, side by side.
+# The shear's two shortcuts (in.shear: exclude_glued, the walls' wall_reach and wall_every), off
+# and on, side by side.
 #
 #   bench/shortcuts.sh [--packing FILE] [--kc 50] [--angle 0.01] [--rounds 3] [--np 2]
 #
 # Shears a packing of the half scene (default: the screening's reference packing, seed 4711,
 # made if missing) by `angle` rad at the paper's set (dt = t_c/12.5) with both shortcuts off,
 # each alone, both on (the default), and the walls' two knobs varied (wall_reach 4, wall_every
-# 20), interleaved over rounds so that a busy machine slows them alike; prints `sbtool timing --breakdown` against "off" and checks with cmp that every
-# variant's last particle snapshot is the one without shortcuts, byte for byte. Writes
+# 20), interleaved over rounds so that a busy machine slows them alike; prints `sbtool timing
+# --breakdown` against "off" and checks with cmp that every variant's last particle snapshot is
+# the one without shortcuts, byte for byte. Writes
 # bench/results/shortcuts-half.txt. Exit 1 if a run failed or a snapshot differs.
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
