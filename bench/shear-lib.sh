@@ -32,10 +32,12 @@ short_shear() {
 # shear.<step>.restart, or a finished run's shear.restart, beside its parameters.txt) for ANGLE
 # rad more ends, from the run's angle per step. Returns 2 when RESTART is not such a file.
 resume_end() {
-  local params step per_step
+  local params step="" per_step
   params=$(dirname "$1")/parameters.txt
-  step=$(basename "$1" | sed -n 's/^shear\.\([0-9]*\)\.restart$/\1/p')
-  [[ $(basename "$1") != shear.restart || ! -f $params ]] || step=$(sed -n 's/^drive\.steps=//p' "$params")
+  case $(basename "$1") in
+    shear.restart) [[ ! -f $params ]] || step=$(sed -n 's/^drive\.steps=//p' "$params") ;;
+    *) step=$(basename "$1" | sed -n 's/^shear\.\([0-9]*\)\.restart$/\1/p') ;;
+  esac
   [[ -f $1 && -f $params && -n $step ]] || return 2
   per_step=$(awk -F= '$1=="drive.angle_rad"{a=$2} $1=="drive.steps"{n=$2} END{printf "%.17g", a/n}' "$params")
   awk -v s="$step" -v p="$per_step" -v a="$2" 'BEGIN{printf "%.17g", s*p+a}'
