@@ -20,6 +20,13 @@ if [[ -f $build/tools.env ]]; then
 fi
 LMP=${LMP:-} SBTOOL=${SBTOOL:-} MPIEXEC=${MPIEXEC:-mpirun}
 export LAMMPS_PLUGIN_PATH=${LAMMPS_PLUGIN_PATH:-$build/plugins}
+# Open MPI 4's shared-memory transport (vader) sends a message above 4 kB only after the receiver
+# answers a handshake, so each ghost exchange of a shear (20-60 kB per rank and step at half
+# size) waits for the other rank twice; sent eagerly up to 64 kB, the 2-rank loop's Comm halves
+# and the trajectory stays the same to the bit (bench/mpi-speedup.sh --eager-ab; 256 kB was
+# slower). Other MPIs ignore these; a value set in the environment wins.
+export OMPI_MCA_btl_vader_eager_limit=${OMPI_MCA_btl_vader_eager_limit:-65536}
+export OMPI_MCA_btl_vader_max_send_size=${OMPI_MCA_btl_vader_max_send_size:-65536}
 
 need_lmp() {
   [[ -n $LMP && -x $LMP ]] ||

@@ -240,13 +240,26 @@ std::string paired_markdown(const Comparison &c, const std::vector<PairedGroup> 
 }
 
 Comparison compare_variants(const std::vector<VariantMeasures> &references,
-                            const std::vector<VariantMeasures> &others)
+                            const std::vector<VariantMeasures> &others, std::vector<double> kcs)
 {
   if (references.size() < 2)
     throw std::invalid_argument(fmt::format(
         "comparison: {} reference variant(s); the scatter needs two or more", references.size()));
   Comparison c;
-  for (const auto &r : references.front().rows) c.kcs.push_back(r.kc_N_per_m);
+  const auto &first = references.front();
+  if (kcs.empty()) {
+    for (const auto &r : first.rows) c.kcs.push_back(r.kc_N_per_m);
+  } else {
+    std::sort(kcs.begin(), kcs.end());
+    kcs.erase(std::unique(kcs.begin(), kcs.end()), kcs.end());
+    for (const double kc : kcs)
+      if (!row_at(first, kc))
+        throw std::invalid_argument(
+            fmt::format("comparison: kc = {:g} N/m: the first reference, {}, has no such run", kc,
+                        first.name));
+    c.kcs = std::move(kcs);
+    c.kcs_chosen = true;
+  }
   c.kc_lo = c.kcs.front();
   c.kc_hi = c.kcs.back();
   for (const double kc : c.kcs)
@@ -362,9 +375,11 @@ std::string comparison_markdown(const Comparison &c)
     s += "\n";
   }
   if (c.kc_hi > c.kc_lo)
-    s += fmt::format("\nThe ratios and the shift: kc = {:g} against kc = {:g} N/m (the first "
-                     "reference's highest and lowest) for every variant.\n",
-                     c.kc_hi, c.kc_lo);
+    s += fmt::format("\nThe ratios and the shift: kc = {:g} against kc = {:g} N/m ({}) for "
+                     "every variant.\n",
+                     c.kc_hi, c.kc_lo,
+                     c.kcs_chosen ? "the highest and lowest chosen"
+                                  : "the first reference's highest and lowest");
   // the sd of two is itself uncertain by 1/sqrt(2(n - 1)) = 71 %: say so where it is read
   if (c.n_reference < 3)
     s += fmt::format("\nOnly {} references: their sd is itself uncertain by about {:.0f} %, so a "

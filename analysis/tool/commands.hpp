@@ -233,6 +233,7 @@ struct CompareArgs {
   std::vector<std::string> references, variants;
   std::vector<std::string> paired; // VARIANT=REFERENCE, folder names
   std::vector<std::string> nulls;  // paired stems that should change nothing
+  std::vector<double> kcs;         // the kc compared [N/m]; empty: the first reference's
   std::string markdown_out, csv_out;
 };
 CLI::App *add_compare_command(CLI::App &app, CompareArgs &args);

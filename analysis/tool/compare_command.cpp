@@ -29,6 +29,10 @@ CLI::App *add_compare_command(CLI::App &app, CompareArgs &args)
                   "A paired variant (its stem) that should change nothing, e.g. a converged time "
                   "step: the rms of such differences is the scatter between realizations of one "
                   "packing, and every paired difference is also given in its units");
+  cmd->add_option("--kc", args.kcs,
+                  "The kc [N/m] to compare (default: every kc of the first reference); the "
+                  "response is taken between the lowest and the highest of them")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_option("--markdown", args.markdown_out, "Write the table as markdown");
   cmd->add_option("--csv", args.csv_out, "Write the table as CSV");
   return cmd;
@@ -39,7 +43,7 @@ int run_compare(const CompareArgs &args)
   std::vector<splitbottom::VariantMeasures> references, variants;
   for (const auto &f : args.references) references.push_back(splitbottom::read_variant(f));
   for (const auto &f : args.variants) variants.push_back(splitbottom::read_variant(f));
-  const auto c = splitbottom::compare_variants(references, variants);
+  const auto c = splitbottom::compare_variants(references, variants, args.kcs);
   std::vector<std::pair<std::string, std::string>> pairs;
   for (const auto &p : args.paired) {
     const auto eq = p.find('=');

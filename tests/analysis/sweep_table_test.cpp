@@ -320,6 +320,39 @@ TEST(VariantComparison, TakesTheResponseBetweenTheFirstReferencesKc)
   EXPECT_NEAR(c.reference[ratio].mean, 0.5 * (1.0 + 7.0 / 8.0), 1e-12);
 }
 
+TEST(VariantComparison, ComparesTheChosenKcOnly)
+{
+  // both references also ran kc = 200; chosen 0 and 50, the response is kc 50 against 0 and the
+  // kc = 200 columns are gone; a kc the first reference lacks is named
+  auto a = variant("ref-a", 2.5, 2.6, 7e-3, 7e-3), b = variant("ref-b", 2.7, 2.8, 8e-3, 7e-3);
+  for (auto *v : {&a, &b}) {
+    splitbottom::SweepRow r200 = v->rows.back();
+    r200.kc_N_per_m = 200.0;
+    r200.W_top_m = splitbottom::Measured{24e-3, 1e-4};
+    v->rows.push_back(r200);
+  }
+  const auto all = splitbottom::compare_variants({a, b}, {});
+  EXPECT_EQ(all.kc_hi, 200.0);
+  const auto c = splitbottom::compare_variants({a, b}, {}, {50.0, 0.0, 50.0});
+  EXPECT_EQ(c.kcs, (std::vector<double>{0.0, 50.0}));
+  EXPECT_EQ(c.kc_hi, 50.0);
+  const auto ratio = static_cast<std::size_t>(
+      std::find(c.measure_names.begin(), c.measure_names.end(), "W_top ratio") -
+      c.measure_names.begin());
+  ASSERT_LT(ratio, c.measure_names.size());
+  ASSERT_TRUE(c.values[0][ratio]);
+  EXPECT_DOUBLE_EQ(*c.values[0][ratio], 1.0);
+  EXPECT_DOUBLE_EQ(*c.values[1][ratio], 7e-3 / 8e-3);
+  EXPECT_EQ(std::count(c.measure_names.begin(), c.measure_names.end(), "beta@kc200"), 0);
+  EXPECT_CONTAINS(splitbottom::comparison_markdown(c), "(the highest and lowest chosen)");
+  try {
+    (void)splitbottom::compare_variants({a, b}, {}, {0.0, 75.0});
+    ADD_FAILURE() << "kc = 75 is in no reference";
+  } catch (const std::invalid_argument &e) {
+    EXPECT_CONTAINS(std::string(e.what()), "kc = 75 N/m: the first reference, ref-a");
+  }
+}
+
 TEST(VariantComparison, PairedDifferencesPoolBySeedStem)
 {
   EXPECT_EQ(splitbottom::variant_stem("floor-s4711"), "floor");

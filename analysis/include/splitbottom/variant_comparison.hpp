@@ -48,7 +48,8 @@ struct Scatter {
 };
 
 struct Comparison {
-  std::vector<double> kcs; // the kc columns, ascending: those of the first reference
+  std::vector<double> kcs; // the kc columns, ascending: those of the first reference, or chosen
+  bool kcs_chosen = false; // true when the caller named them
   // the cohesion response and the response per height are taken between these two, the lowest and
   // the highest of kcs, for every variant (a variant with more kc would otherwise answer for
   // another pair; one without either has none); equal when kcs has one kc only
@@ -66,11 +67,13 @@ struct Comparison {
   std::vector<Scatter> reference_width_ratio, reference_centre_shift_m;
 };
 
-// Compares the kc values of the first reference; a variant's other kc are not compared, and a
-// measure counts the references that have it. Throws std::invalid_argument for fewer than two
-// references.
+// Compares the kc values of the first reference, or `kcs` [N/m] when given (a sweep compared at
+// two of its kc, e.g. 0 and 25 when it also ran 200); a variant's other kc are not compared, and
+// a measure counts the references that have it. Throws std::invalid_argument for fewer than two
+// references, or naming a chosen kc the first reference lacks.
 Comparison compare_variants(const std::vector<VariantMeasures> &references,
-                            const std::vector<VariantMeasures> &others);
+                            const std::vector<VariantMeasures> &others,
+                            std::vector<double> kcs = {});
 
 // Differences between variants and the reference runs they share a packing with (a knob changed
 // on the same packing, or the same run analysed differently): the packing-to-packing scatter
