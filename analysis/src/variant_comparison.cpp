@@ -254,9 +254,8 @@ Comparison compare_variants(const std::vector<VariantMeasures> &references,
     kcs.erase(std::unique(kcs.begin(), kcs.end()), kcs.end());
     for (const double kc : kcs)
       if (!row_at(first, kc))
-        throw std::invalid_argument(
-            fmt::format("comparison: kc = {:g} N/m: the first reference, {}, has no such run", kc,
-                        first.name));
+        throw std::invalid_argument(fmt::format(
+            "comparison: kc = {:g} N/m: the first reference, {}, has no such run", kc, first.name));
     c.kcs = std::move(kcs);
     c.kcs_chosen = true;
   }
