@@ -262,6 +262,13 @@ splitbottom::VariantMeasures variant(const std::string &name, double beta0, doub
   return v;
 }
 
+// the column of a named measure (measure_names.size() when absent)
+std::size_t measure_column(const splitbottom::Comparison &c, const std::string &name)
+{
+  return static_cast<std::size_t>(std::find(c.measure_names.begin(), c.measure_names.end(), name) -
+                                  c.measure_names.begin());
+}
+
 } // namespace
 
 TEST(VariantComparison, SetsVariantsAgainstTheReferenceScatter)
@@ -309,9 +316,7 @@ TEST(VariantComparison, TakesTheResponseBetweenTheFirstReferencesKc)
   EXPECT_EQ(c.kcs, (std::vector<double>{0.0, 50.0}));
   EXPECT_EQ(c.kc_lo, 0.0);
   EXPECT_EQ(c.kc_hi, 50.0);
-  const auto ratio = static_cast<std::size_t>(
-      std::find(c.measure_names.begin(), c.measure_names.end(), "W_top ratio") -
-      c.measure_names.begin());
+  const auto ratio = measure_column(c, "W_top ratio");
   ASSERT_LT(ratio, c.measure_names.size());
   ASSERT_TRUE(c.values[1][ratio]);
   EXPECT_DOUBLE_EQ(*c.values[1][ratio], 7e-3 / 8e-3);
@@ -336,9 +341,7 @@ TEST(VariantComparison, ComparesTheChosenKcOnly)
   const auto c = splitbottom::compare_variants({a, b}, {}, {50.0, 0.0, 50.0});
   EXPECT_EQ(c.kcs, (std::vector<double>{0.0, 50.0}));
   EXPECT_EQ(c.kc_hi, 50.0);
-  const auto ratio = static_cast<std::size_t>(
-      std::find(c.measure_names.begin(), c.measure_names.end(), "W_top ratio") -
-      c.measure_names.begin());
+  const auto ratio = measure_column(c, "W_top ratio");
   ASSERT_LT(ratio, c.measure_names.size());
   ASSERT_TRUE(c.values[0][ratio]);
   EXPECT_DOUBLE_EQ(*c.values[0][ratio], 1.0);
