@@ -3,6 +3,7 @@
 # Needs `root` (the repository). Reads the build's tools.env (written by CMake) and sets
 #   LMP, SBTOOL                     unless already set in the environment
 #   LAMMPS_PLUGIN_PATH (exported)   unless already set
+#   OMPI_MCA_btl_vader_* (exported) Open MPI's shared-memory eager sends, unless already set
 #   mpi_launcher N                  prints the launcher words for N ranks, one per line (none for 1)
 #   sbtool_windows RUN DIR          sbtool windows of a run into DIR/windows.txt and windows.csv
 #   bench_packing DIR               the benchmarks' settled packing, DIR/packing.data, made once
