@@ -41,7 +41,7 @@ for round in $(seq 1 "$rounds"); do
     logs+=(--log "np$n=$dir/screen.txt")
     [[ -n $eager_ab && $n -gt 1 ]] || continue
     ompi=$work/$scene-np$n-ompi-round$round
-    (unset OMPI_MCA_btl_vader_eager_limit OMPI_MCA_btl_vader_max_send_size
+    (unset "${ompi_eager_vars[@]}"
      short_shear "$ompi" "$n" "$scale" "$packing" "$kc" "$angle") ||
       { tail -n 5 "$ompi/screen.txt" >&2; echo "mpi-speedup: the run on $n ranks with Open MPI's eager limit failed" >&2; exit 1; }
     cmp -s "$dir/omega_rz.txt" "$ompi/omega_rz.txt" ||

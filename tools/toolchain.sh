@@ -3,7 +3,8 @@
 # Needs `root` (the repository). Reads the build's tools.env (written by CMake) and sets
 #   LMP, SBTOOL                     unless already set in the environment
 #   LAMMPS_PLUGIN_PATH (exported)   unless already set
-#   OMPI_MCA_btl_vader_* (exported) Open MPI's shared-memory eager sends, unless already set
+#   OMPI_MCA_btl_vader_* (exported) Open MPI's shared-memory eager sends, unless already set;
+#                                   their names in ompi_eager_vars
 #   mpi_launcher N                  prints the launcher words for N ranks, one per line (none for 1)
 #   sbtool_windows RUN DIR          sbtool windows of a run into DIR/windows.txt and windows.csv
 #   bench_packing DIR               the benchmarks' settled packing, DIR/packing.data, made once
@@ -24,8 +25,10 @@ export LAMMPS_PLUGIN_PATH=${LAMMPS_PLUGIN_PATH:-$build/plugins}
 # Open MPI 4's shared-memory transport (vader) sends a message above 4 kB only after the receiver
 # answers a handshake, so each ghost exchange of a shear (20-60 kB per rank and step at half
 # size) waits for the other rank twice; sent eagerly up to 64 kB, the 2-rank loop's Comm halves
-# and the trajectory stays the same to the bit (bench/mpi-speedup.sh --eager-ab; 256 kB was
-# slower). Other MPIs ignore these; a value set in the environment wins.
+# and the trajectory stays the same to the bit (bench/mpi-speedup.sh --eager-ab). Other MPIs
+# ignore these; a value set in the environment wins. ompi_eager_vars names them, for a benchmark
+# that unsets them to measure Open MPI's own limit.
+ompi_eager_vars=(OMPI_MCA_btl_vader_eager_limit OMPI_MCA_btl_vader_max_send_size)
 export OMPI_MCA_btl_vader_eager_limit=${OMPI_MCA_btl_vader_eager_limit:-65536}
 export OMPI_MCA_btl_vader_max_send_size=${OMPI_MCA_btl_vader_max_send_size:-65536}
 
