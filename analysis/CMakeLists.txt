@@ -44,6 +44,7 @@ add_library(splitbottom_analysis STATIC
   src/run_parameters.cpp
   src/run_snapshots.cpp
   src/snapshot_h5.cpp
+  src/packing_table.cpp
   src/paper_table.cpp
   src/stability_map.cpp
   src/speed_accuracy.cpp

@@ -32,14 +32,13 @@ std::string pm(const std::optional<Measured> &m, double scale = 1.0)
   return fmt::format("{:.3g} ± {:.2g}", m->value * scale, m->error * scale);
 }
 
-// Wtop in the paper's convention: Ries' law below Bo = 1, the width at z/H = 0.6 above.
+} // namespace
+
 std::optional<Measured> paper_wtop(const SweepRow &r)
 {
   const double bo = r.bond_number ? r.bond_number->value : 0.0;
   return bo > 1.0 ? r.W_mid_m : r.Wtop_m;
 }
-
-} // namespace
 
 std::vector<PaperRow> parse_paper_table_csv(std::istream &in, const std::string &source_name)
 {
@@ -193,6 +192,8 @@ const char *to_string(ClaimVerdict::Verdict v)
     return "holds";
   case ClaimVerdict::Verdict::fails:
     return "fails";
+  case ClaimVerdict::Verdict::unresolved:
+    return "unresolved";
   case ClaimVerdict::Verdict::not_tested:
     return "not tested";
   }

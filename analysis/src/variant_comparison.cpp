@@ -1,5 +1,7 @@
 #include "splitbottom/variant_comparison.hpp"
 
+#include "splitbottom/paper_table.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -86,23 +88,9 @@ CohesionResponse cohesion_response(const SweepRow &lo, const SweepRow &hi)
   if (lo.Rc_top_m && hi.Rc_top_m) r.centre_shift_m = hi.Rc_top_m->value - lo.Rc_top_m->value;
   if (lo.W_mid_m && hi.W_mid_m && lo.W_mid_m->value > 0.0)
     r.mid_width_ratio = hi.W_mid_m->value / lo.W_mid_m->value;
-  if (lo.Wtop_m && hi.W_mid_m && lo.Wtop_m->value > 0.0)
-    r.paper_width_ratio = hi.W_mid_m->value / lo.Wtop_m->value;
+  if (const auto w = paper_wtop(hi); w && lo.Wtop_m && lo.Wtop_m->value > 0.0)
+    r.paper_width_ratio = w->value / lo.Wtop_m->value;
   return r;
-}
-
-namespace {
-
-// A markdown header: two label columns, then one per measure.
-std::string table_header(const std::string &first, const std::string &second,
-                         const std::vector<std::string> &measures)
-{
-  std::string s = "| " + first + " | " + second + " |", rule = "|---|---|";
-  for (const auto &m : measures) {
-    s += " " + m + " |";
-    rule += "---|";
-  }
-  return s + "\n" + rule + "\n";
 }
 
 Scatter scatter_of(const std::vector<double> &xs)
@@ -119,6 +107,20 @@ Scatter scatter_of(const std::vector<double> &xs)
     s.sd = std::sqrt(ss / static_cast<double>(s.n - 1));
   }
   return s;
+}
+
+namespace {
+
+// A markdown header: two label columns, then one per measure.
+std::string table_header(const std::string &first, const std::string &second,
+                         const std::vector<std::string> &measures)
+{
+  std::string s = "| " + first + " | " + second + " |", rule = "|---|---|";
+  for (const auto &m : measures) {
+    s += " " + m + " |";
+    rule += "---|";
+  }
+  return s + "\n" + rule + "\n";
 }
 
 std::size_t index_of(const Comparison &c, const std::string &name, const char *what)

@@ -3,11 +3,42 @@
 #include "commands.hpp"
 #include "snapshot_args.hpp"
 
+#include "splitbottom/packing_table.hpp"
 #include "splitbottom/variant_comparison.hpp"
 
 #include <fmt/format.h>
 
 namespace sbtool {
+namespace {
+
+// Table I over the references and the claims, then the same with every packing's laws fitted over
+// the paper's z/H range of each kc where that differs from ours.
+std::string table_over_packings(const std::vector<splitbottom::VariantMeasures> &references,
+                                const std::vector<splitbottom::PaperRow> &paper,
+                                const std::vector<double> &kcs)
+{
+  const auto t = splitbottom::tabulate_packings(references, kcs);
+  std::string s = splitbottom::packing_table_markdown(t, paper) +
+                  "\nThe paper's claims, judged at two standard errors over packings:\n\n" +
+                  splitbottom::claims_markdown(splitbottom::judge_claims_over_packings(t, paper));
+  auto as_paper = references;
+  bool refitted = false;
+  for (auto &v : as_paper) {
+    auto rows = splitbottom::fitted_as_paper(v.rows, paper);
+    for (std::size_t i = 0; i < rows.size(); ++i)
+      refitted = refitted || rows[i].zmin_over_H != v.rows[i].zmin_over_H ||
+                 rows[i].zmax_over_H != v.rows[i].zmax_over_H;
+    v.rows = std::move(rows);
+  }
+  if (!refitted) return s;
+  const auto tp = splitbottom::tabulate_packings(as_paper, kcs);
+  return s +
+         "\nThe same with every packing's laws fitted over the paper's z/H range of each kc:\n\n" +
+         splitbottom::packing_table_markdown(tp, paper) + "\n" +
+         splitbottom::claims_markdown(splitbottom::judge_claims_over_packings(tp, paper));
+}
+
+} // namespace
 
 CLI::App *add_compare_command(CLI::App &app, CompareArgs &args)
 {
@@ -35,11 +66,23 @@ CLI::App *add_compare_command(CLI::App &app, CompareArgs &args)
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--markdown", args.markdown_out, "Write the table as markdown");
   cmd->add_option("--csv", args.csv_out, "Write the table as CSV");
+  auto *paper = cmd->add_option("--paper", args.paper_csv,
+                                "The paper's Table I as CSV (bench/paper/table1.csv), for "
+                                "--side-by-side");
+  cmd->add_option("--side-by-side", args.side_by_side_out,
+                  "Write Table I over the references (every kc any of them ran, or --kc) next to "
+                  "the paper's, the effect of cohesion within each packing, and the paper's "
+                  "claims judged on it at two standard errors over packings (markdown)")
+      ->needs(paper);
   return cmd;
 }
 
 int run_compare(const CompareArgs &args)
 {
+  if (!args.paper_csv.empty() && args.side_by_side_out.empty())
+    throw std::invalid_argument("--paper is read for --side-by-side FILE");
+  const auto paper = args.paper_csv.empty() ? std::vector<splitbottom::PaperRow>{}
+                                            : splitbottom::read_paper_table_csv(args.paper_csv);
   std::vector<splitbottom::VariantMeasures> references, variants;
   for (const auto &f : args.references) references.push_back(splitbottom::read_variant(f));
   for (const auto &f : args.variants) variants.push_back(splitbottom::read_variant(f));
@@ -62,9 +105,13 @@ int run_compare(const CompareArgs &args)
     md += "\n" +
           splitbottom::paired_markdown(c, groups, splitbottom::null_scatter(groups, args.nulls));
   }
+  // everything is computed before anything is written
+  std::string side;
+  if (!args.side_by_side_out.empty()) side = table_over_packings(references, paper, args.kcs);
   fmt::print("{}", md);
   if (!args.markdown_out.empty()) open_output_file(args.markdown_out) << md;
   if (!args.csv_out.empty()) open_output_file(args.csv_out) << splitbottom::comparison_csv(c);
+  if (!side.empty()) open_output_file(args.side_by_side_out) << side;
   return exit_ok;
 }
 

@@ -14,6 +14,7 @@ add_executable(splitbottom_analysis_tests
   floor_squeeze_test.cpp
   force_statistics_test.cpp
   loop_timing_test.cpp
+  packing_table_test.cpp
   plane_balance_test.cpp
   profile_io_test.cpp
   ries_fit_test.cpp

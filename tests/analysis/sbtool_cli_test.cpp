@@ -19,6 +19,7 @@
 #include <map>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -181,6 +182,49 @@ TEST_F(SbtoolCli, ThermoPrintsTheAskedColumnsOfTheLastRun)
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_CONTAINS(r.output, "no thermo column 'c_other' (the last header has: Step Atoms");
   EXPECT_EQ(run("thermo --log " + path("none.log") + " --column Step").exit_code, 2);
+}
+
+TEST_F(SbtoolCli, CompareSetsTableIOverPackings)
+{
+  // two "packings", each a kc = 0 and a kc = 100 run: synthetic profiles fitted by sbtool fit,
+  // beta falling by 0.3 in each
+  for (const auto &[packing, beta0, beta100] :
+       {std::tuple{"pa", "2.5", "2.2"}, std::tuple{"pb", "2.6", "2.3"}}) {
+    for (const auto &[kc, beta] : {std::pair{"0", beta0}, std::pair{"100", beta100}}) {
+      const auto dir = dir_ / packing / (std::string("kc") + kc);
+      fs::create_directories(dir);
+      const auto profile = (dir / "profile.csv").string();
+      ASSERT_EQ(run(std::string("synth --beta ") + beta + " --out '" + profile + "'").exit_code, 0);
+      ASSERT_EQ(run("fit --profile '" + profile + "' " + kGeometry + " --json '" +
+                    (dir / "fit.json").string() + "'")
+                    .exit_code,
+                0);
+      std::ofstream(dir / "scene.env") << "scene=half\nkc=" << kc << "\nnp=2\n";
+      std::ofstream(dir / "bond.json")
+          << R"({"global": {"status": "ok", "bond_number": )" << (kc[0] == '0' ? "0" : "2.8")
+          << R"(, "bond_number_error": 0.1, "mean_radius_m": 0.0011}})";
+    }
+  }
+  const std::string paper = SPLITBOTTOM_SOURCE_DIR "/bench/paper/table1.csv";
+  const std::string refs =
+      "compare --reference '" + path("pa") + "' --reference '" + path("pb") + "'";
+  // --side-by-side needs the paper's table, and nothing is written without it
+  EXPECT_EQ(run(refs + " --side-by-side '" + path("side.md") + "'").exit_code, 2);
+  EXPECT_FALSE(fs::exists(path("side.md")));
+  const auto r = run(refs + " --paper '" + paper + "' --side-by-side '" + path("side.md") + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::ifstream in(path("side.md"));
+  const std::string side((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_CONTAINS(side, "Table I over 2 packings (pa, pb)");
+  EXPECT_CONTAINS(side, "| | paper | 2.85 | 0.49 | 0.502 | 2.259 | 0.1-0.6 | 16 | 0.713 | | | |");
+  // the claim on beta carries the change within each packing, -0.3 on both
+  const auto claim = side.find("| above Bo = 1 beta falls and gamma rises (kc = 100, Bo 2.80) |");
+  ASSERT_NE(claim, std::string::npos) << side;
+  const auto at = side.find("beta ", claim + 60);
+  ASSERT_NE(at, std::string::npos) << side;
+  EXPECT_NEAR(std::stod(side.substr(at + 5)), -0.3, 0.03) << side.substr(claim, 300);
+  // kc = 100 refitted over the paper's z/H range for it: a second table and claims
+  EXPECT_CONTAINS(side, "The same with every packing's laws fitted over the paper's z/H range");
 }
 
 TEST_F(SbtoolCli, TableCollectsFittedRuns)

@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <iosfwd>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -37,6 +38,10 @@ std::string side_by_side_markdown(const std::vector<SweepRow> &ours,
                                   const std::vector<PaperRow> &paper,
                                   const std::vector<SweepRow> &as_paper = {});
 
+// A row's Wtop [m] in the paper's convention: Ries' law below Bo = 1, the width at z/H = 0.6
+// above (the row's own Bo decides); empty where that measure is.
+std::optional<Measured> paper_wtop(const SweepRow &r);
+
 // The paper's width W [m] at z/H from a row's Ries law, Wtop [1 - (1 - z/H)^2]^gamma, with its
 // convention for Wtop: the law's below Bo = 1, the width at z/H = 0.6 above (the curve through it).
 double paper_width(const PaperRow &p, double z_over_H);
@@ -59,7 +64,8 @@ std::vector<SweepRow> fitted_as_paper(const std::vector<SweepRow> &ours,
 
 struct ClaimVerdict {
   std::string claim;
-  enum class Verdict { holds, fails, not_tested } verdict = Verdict::not_tested;
+  enum class Verdict { holds, fails, unresolved, not_tested } verdict = Verdict::not_tested;
+  // unresolved: the data's scatter can tell neither (packing_table.hpp)
   std::string evidence; // the numbers, or why it could not be tested
 };
 const char *to_string(ClaimVerdict::Verdict v);

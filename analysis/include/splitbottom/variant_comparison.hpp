@@ -20,8 +20,8 @@ namespace splitbottom {
 // The measures compared, per kc: beta, gamma, Wtop [m] (Ries), Rc and W at the top [m], W at
 // z/H = 0.6 [m]; and between two kc, kc_lo and kc_hi, the cohesion response:
 // W_top(kc_hi) / W_top(kc_lo), Rc_top(kc_hi) - Rc_top(kc_lo) [m], W_0.6(kc_hi) / W_0.6(kc_lo),
-// and the paper's ratio W_0.6(kc_hi) / Wtop(kc_lo) (its Table I: Wtop from Ries' law at Bo = 0,
-// the width at z/H = 0.6 above Bo = 1). Absent where a row or a measure is.
+// and the paper's ratio Wtop(kc_hi) / Wtop(kc_lo) in its Table I's convention (paper_wtop: Ries'
+// law below Bo = 1, the width at z/H = 0.6 above). Absent where a row or a measure is.
 struct CohesionResponse {
   std::optional<double> width_ratio;
   std::optional<double> centre_shift_m;
@@ -46,6 +46,7 @@ struct Scatter {
   double mean = 0.0;
   double sd = 0.0; // sample standard deviation (n - 1); 0 for n < 2
 };
+Scatter scatter_of(const std::vector<double> &values);
 
 struct Comparison {
   std::vector<double> kcs; // the kc columns, ascending: those of the first reference, or chosen

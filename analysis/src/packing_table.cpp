@@ -1,0 +1,406 @@
+#include "splitbottom/packing_table.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <set>
+#include <stdexcept>
+
+namespace splitbottom {
+namespace {
+
+using V = ClaimVerdict::Verdict;
+
+const SweepRow *row_of(const VariantMeasures &v, double kc)
+{
+  for (const auto &r : v.rows)
+    if (r.kc_N_per_m == kc) return &r;
+  return nullptr;
+}
+
+double bond_of(const SweepRow &r)
+{
+  return r.bond_number ? r.bond_number->value : 0.0;
+}
+
+// Collects one value per packing where present.
+struct Column {
+  std::vector<double> xs;
+  void add(const std::optional<Measured> &m, double scale = 1.0)
+  {
+    if (m) xs.push_back(m->value * scale);
+  }
+  void add(std::optional<double> x)
+  {
+    if (x) xs.push_back(*x);
+  }
+  Scatter scatter() const { return scatter_of(xs); }
+};
+
+// "mean ± spread (n)", scaled; "—" for no value, the bare value for one.
+std::string text(const Scatter &s, double spread, double scale = 1.0, const char *f = "{:.3f}")
+{
+  if (s.n == 0) return "—";
+  const auto mean = fmt::format(fmt::runtime(f), s.mean * scale);
+  if (s.n == 1) return mean + " (1)";
+  std::string unsigned_format = f; // the spread takes no sign
+  if (const auto plus = unsigned_format.find('+'); plus != std::string::npos)
+    unsigned_format.erase(plus, 1);
+  return fmt::format("{} ± {} ({})", mean,
+                     fmt::format(fmt::runtime(unsigned_format), spread * scale), s.n);
+}
+std::string sd_text(const Scatter &s, double scale = 1.0, const char *f = "{:.3f}")
+{
+  return text(s, s.sd, scale, f);
+}
+std::string se_text(const Scatter &s, double scale = 1.0, const char *f = "{:.3f}")
+{
+  return text(s, standard_error(s), scale, f);
+}
+
+std::string packing_list(const std::vector<std::string> &names)
+{
+  std::string s;
+  for (const auto &n : names) s += (s.empty() ? "" : ", ") + n;
+  return s;
+}
+
+// The paper's own change from its row of kc_lo to its row of kc: its Wtop ratio and the changes of
+// beta and gamma; empty without both rows.
+struct PaperChange {
+  double width_ratio = 0.0, beta_change = 0.0, gamma_change = 0.0;
+};
+std::optional<PaperChange> paper_change(const std::vector<PaperRow> &paper, double kc_lo, double kc)
+{
+  const auto *lo = paper_row_of(paper, kc_lo);
+  const auto *hi = paper_row_of(paper, kc);
+  if (!lo || !hi || lo->Wtop_m <= 0.0) return std::nullopt;
+  return PaperChange{hi->Wtop_m / lo->Wtop_m, hi->beta - lo->beta, hi->gamma - lo->gamma};
+}
+
+// Where the mean of s lies against a bound at two standard errors: +1 above it, -1 below, 0 when
+// the interval holds the bound.
+int side_of(const Scatter &s, double bound)
+{
+  const double two_se = 2.0 * standard_error(s);
+  if (s.mean - two_se > bound) return 1;
+  if (s.mean + two_se < bound) return -1;
+  return 0;
+}
+
+// A signed claim: holds when the effect lies beyond `bound` on the paper's side (sign) at two se,
+// fails when on the other, else unresolved.
+V signed_verdict(const Scatter &s, double bound, int sign)
+{
+  const int side = side_of(s, bound);
+  return side == 0 ? V::unresolved : side == sign ? V::holds : V::fails;
+}
+
+std::string kc_label(const CohesionEffect &e)
+{
+  return fmt::format("kc = {:g}, Bo {:.2f}", e.kc_N_per_m, e.Bo.mean);
+}
+
+} // namespace
+
+double standard_error(const Scatter &s)
+{
+  return s.n > 1 ? s.sd / std::sqrt(static_cast<double>(s.n)) : 0.0;
+}
+
+PackingTable tabulate_packings(const std::vector<VariantMeasures> &packings,
+                               const std::vector<double> &kcs)
+{
+  if (packings.empty()) throw std::invalid_argument("Table I over packings: no packing");
+  PackingTable t;
+  std::set<double> all;
+  for (const auto &p : packings) {
+    if (std::find(t.packings.begin(), t.packings.end(), p.name) != t.packings.end())
+      throw std::invalid_argument(fmt::format(
+          "Table I over packings: '{}' given twice (packings must be independent)", p.name));
+    t.packings.push_back(p.name);
+    for (const auto &r : p.rows) all.insert(r.kc_N_per_m);
+  }
+  for (const double kc : kcs)
+    if (!all.count(kc))
+      throw std::invalid_argument(
+          fmt::format("Table I over packings: no packing ran kc = {:g} N/m", kc));
+  const std::set<double> chosen = kcs.empty() ? all : std::set<double>(kcs.begin(), kcs.end());
+  t.kc_lo = *chosen.begin();
+
+  for (const double kc : chosen) {
+    PackingRow row;
+    row.kc_N_per_m = kc;
+    Column bo, a1, a2, beta, gamma, wtop, w_top, rc_top, forces;
+    CohesionEffect e;
+    e.kc_N_per_m = kc;
+    Column e_bo, ratio, paper_ratio, shift, dbeta, dgamma;
+    for (const auto &p : packings) {
+      const SweepRow *r = row_of(p, kc);
+      if (!r) continue;
+      if (row.packings.empty()) {
+        row.zmin_over_H = r->zmin_over_H;
+        row.zmax_over_H = r->zmax_over_H;
+      }
+      row.packings.push_back(p.name);
+      bo.xs.push_back(bond_of(*r));
+      a1.add(r->A1);
+      a2.add(r->A2);
+      beta.add(r->beta);
+      gamma.add(r->gamma);
+      wtop.add(paper_wtop(*r));
+      w_top.add(r->W_top_m);
+      rc_top.add(r->Rc_top_m);
+      if (r->force_layers > 0) forces.xs.push_back(r->force_ratio_to_shaebani);
+      // the effect within this packing, against its own lowest kc
+      const SweepRow *lo = row_of(p, t.kc_lo);
+      if (kc == t.kc_lo || !lo) continue;
+      const auto c = cohesion_response(*lo, *r);
+      e_bo.xs.push_back(bond_of(*r));
+      ratio.add(c.width_ratio);
+      paper_ratio.add(c.paper_width_ratio);
+      shift.add(c.centre_shift_m);
+      if (r->beta && lo->beta) dbeta.xs.push_back(r->beta->value - lo->beta->value);
+      if (r->gamma && lo->gamma) dgamma.xs.push_back(r->gamma->value - lo->gamma->value);
+    }
+    row.Bo = bo.scatter();
+    row.A1 = a1.scatter();
+    row.A2 = a2.scatter();
+    row.beta = beta.scatter();
+    row.gamma = gamma.scatter();
+    row.Wtop_m = wtop.scatter();
+    row.W_top_m = w_top.scatter();
+    row.Rc_top_m = rc_top.scatter();
+    row.force_ratio_to_shaebani = forces.scatter();
+    t.rows.push_back(row);
+    if (e_bo.xs.empty()) continue;
+    e.Bo = e_bo.scatter();
+    e.width_ratio = ratio.scatter();
+    e.paper_width_ratio = paper_ratio.scatter();
+    e.centre_shift_m = shift.scatter();
+    e.beta_change = dbeta.scatter();
+    e.gamma_change = dgamma.scatter();
+    t.effects.push_back(e);
+  }
+  return t;
+}
+
+std::string packing_table_markdown(const PackingTable &t, const std::vector<PaperRow> &paper)
+{
+  std::string s = fmt::format(
+      "Table I over {} packings ({}): ours as mean ± sd (packings) per kc, the paper's row below "
+      "(Wtop: Ries' law below Bo = 1, W at z/H = 0.6 above, as the paper takes it):\n\n",
+      t.packings.size(), packing_list(t.packings));
+  s += "| kc (N/m) | | Bo | A1 | A2 | beta | z/H range | Wtop (mm) | gamma | W at the top (mm) | "
+       "Rc at the top (mm) | <f>/<f>_Shaebani |\n|---|---|---|---|---|---|---|---|---|---|---|"
+       "---|\n";
+  for (const auto &r : t.rows) {
+    s +=
+        fmt::format("| {:g} | ours | {} | {} | {} | {} | {:g}-{:g} | {} | {} | {} | {} | {} |\n",
+                    r.kc_N_per_m, sd_text(r.Bo, 1.0, "{:.2f}"), sd_text(r.A1), sd_text(r.A2),
+                    sd_text(r.beta), r.zmin_over_H, r.zmax_over_H, sd_text(r.Wtop_m, 1e3, "{:.2f}"),
+                    sd_text(r.gamma), sd_text(r.W_top_m, 1e3, "{:.2f}"),
+                    sd_text(r.Rc_top_m, 1e3, "{:.2f}"), sd_text(r.force_ratio_to_shaebani));
+    if (const auto *p = paper_row_of(paper, r.kc_N_per_m))
+      s += fmt::format("| | paper | {:g} | {:g} | {:g} | {:g} | {:g}-{:g} | {:g} | {:g} | | | |\n",
+                       p->Bo, p->A1.value, p->A2.value, p->beta, p->zmin_over_H, p->zmax_over_H,
+                       1e3 * p->Wtop_m, p->gamma);
+  }
+  if (t.effects.empty()) return s;
+  s += fmt::format(
+      "\nThe effect of cohesion within each packing (kc against kc = {:g} of the same packing), "
+      "mean ± se (packings); the paper's change between its rows below it:\n\n",
+      t.kc_lo);
+  s += "| kc (N/m) | | Bo | W at the top, ratio | the paper's ratio (Wtop over Wtop at Bo = 0) | "
+       "centre at the top, shift (mm) | beta change | gamma change |\n"
+       "|---|---|---|---|---|---|---|---|\n";
+  for (const auto &e : t.effects) {
+    s += fmt::format("| {:g} | ours | {} | {} | {} | {} | {} | {} |\n", e.kc_N_per_m,
+                     se_text(e.Bo, 1.0, "{:.2f}"), se_text(e.width_ratio),
+                     se_text(e.paper_width_ratio), se_text(e.centre_shift_m, 1e3, "{:+.2f}"),
+                     se_text(e.beta_change, 1.0, "{:+.3f}"),
+                     se_text(e.gamma_change, 1.0, "{:+.3f}"));
+    if (const auto pc = paper_change(paper, t.kc_lo, e.kc_N_per_m))
+      s += fmt::format("| | paper | {:g} | | {:.3f} | | {:+.3f} | {:+.3f} |\n",
+                       paper_row_of(paper, e.kc_N_per_m)->Bo, pc->width_ratio, pc->beta_change,
+                       pc->gamma_change);
+  }
+  if (std::any_of(t.effects.begin(), t.effects.end(),
+                  [](const CohesionEffect &e) { return e.width_ratio.n == 2; }))
+    s += "\nWith two packings a standard error is itself uncertain by about 71 %: a verdict that "
+         "rests on two is provisional.\n";
+  return s;
+}
+
+std::vector<ClaimVerdict> judge_claims_over_packings(const PackingTable &t,
+                                                     const std::vector<PaperRow> &paper)
+{
+  std::vector<ClaimVerdict> out;
+  auto too_few = [](const Scatter &s, ClaimVerdict &c) {
+    if (s.n >= 2) return false;
+    c.evidence = s.n == 1 ? "one packing only (its value in the table): no scatter"
+                          : "no packing measured it";
+    return true;
+  };
+
+  {
+    ClaimVerdict c{"A1 = A2 = 0.5 at every Bo", V::not_tested, "no row with fitted amplitudes"};
+    double worst = 0.0;
+    std::size_t n = 0;
+    for (const auto &r : t.rows)
+      if (r.A1.n > 0 && r.A2.n > 0) {
+        worst = std::max({worst, std::abs(r.A1.mean - 0.5), std::abs(r.A2.mean - 0.5)});
+        ++n;
+      }
+    if (n > 0) {
+      c.verdict = worst <= 0.02 ? V::holds : V::fails;
+      c.evidence = fmt::format("the means of A1 and A2 at most {:.3f} from 0.5 over {} kc "
+                               "(tolerance 0.02)",
+                               worst, n);
+    }
+    out.push_back(c);
+  }
+
+  // the bar of Bo = 0 against the paper's row of the lowest kc
+  if (const auto *p0 = paper_row_of(paper, t.kc_lo); p0 && !t.rows.empty()) {
+    const auto &r0 = t.rows.front();
+    auto bar = [&](const std::string &name, const Scatter &s, double target, double tol,
+                   double scale, const char *unit) {
+      ClaimVerdict c{fmt::format("at Bo = 0 {} within {:g}{} of the paper's {:g}{}", name,
+                                 tol * scale, unit, target * scale, unit),
+                     V::not_tested, ""};
+      if (!too_few(s, c)) {
+        // holds when the whole interval lies within the bar, fails when it lies outside
+        const double two_se = 2.0 * standard_error(s);
+        const double off = std::abs(s.mean - target);
+        c.verdict = off + two_se <= tol ? V::holds : off - two_se > tol ? V::fails : V::unresolved;
+        c.evidence =
+            fmt::format("{:.4g} ± {:.2g} (se, {} packings): {:+.3g}{} from it", s.mean * scale,
+                        two_se / 2.0 * scale, s.n, (s.mean - target) * scale, unit);
+      }
+      out.push_back(c);
+    };
+    bar("beta", r0.beta, p0->beta, 0.1, 1.0, "");
+    bar("gamma", r0.gamma, p0->gamma, 0.05, 1.0, "");
+    bar("Wtop", r0.Wtop_m, p0->Wtop_m, 0.1 * p0->Wtop_m, 1e3, " mm");
+  }
+
+  // the paper's own change below Bo = 1: how flat its flat is
+  double flat_w = 0.0, flat_beta = 0.0;
+  if (const auto *p0 = paper_row_of(paper, t.kc_lo))
+    for (const auto &p : paper)
+      if (p.Bo > 0.0 && p.Bo < 1.0) {
+        flat_w = std::max(flat_w, std::abs(p.Wtop_m / p0->Wtop_m - 1.0));
+        flat_beta = std::max(flat_beta, std::abs(p.beta - p0->beta));
+      }
+
+  for (const auto &e : t.effects) {
+    if (e.Bo.mean >= 1.0) continue;
+    ClaimVerdict c{
+        fmt::format("below Bo = 1 the band does not depend on cohesion ({})", kc_label(e)),
+        V::not_tested, ""};
+    if (!too_few(e.width_ratio, c) && !too_few(e.beta_change, c)) {
+      // per measure: inside the tolerance at two se (+1), outside it (-1), or neither (0)
+      auto within = [](const Scatter &s, double centre, double tol) {
+        const double two_se = 2.0 * standard_error(s), off = std::abs(s.mean - centre);
+        return off + two_se <= tol ? 1 : off - two_se > tol ? -1 : 0;
+      };
+      const int w = within(e.width_ratio, 1.0, flat_w), b = within(e.beta_change, 0.0, flat_beta);
+      c.verdict = (w < 0 || b < 0) ? V::fails : (w > 0 && b > 0) ? V::holds : V::unresolved;
+      c.evidence =
+          fmt::format("W at the top x{} ± {:.3f}, beta {:+.3f} ± {:.3f} (se, {} "
+                      "packings); the paper's own change below Bo = 1 at most {:.1f} % "
+                      "in Wtop and {:.3f} in beta",
+                      fmt::format("{:.3f}", e.width_ratio.mean), standard_error(e.width_ratio),
+                      e.beta_change.mean, standard_error(e.beta_change), e.width_ratio.n,
+                      100.0 * flat_w, flat_beta);
+    }
+    out.push_back(c);
+  }
+
+  for (const auto &e : t.effects) {
+    if (e.Bo.mean <= 1.0) continue;
+    const auto pc = paper_change(paper, t.kc_lo, e.kc_N_per_m);
+    auto paper_says = [&](const std::string &what) {
+      return pc ? fmt::format(" (paper {} at Bo = {:g})", what,
+                              paper_row_of(paper, e.kc_N_per_m)->Bo)
+                : std::string();
+    };
+    {
+      ClaimVerdict c{fmt::format("above Bo = 1 the band is wider ({})", kc_label(e)), V::not_tested,
+                     ""};
+      if (!too_few(e.paper_width_ratio, c)) {
+        c.verdict = signed_verdict(e.paper_width_ratio, 1.0, +1);
+        c.evidence = fmt::format(
+            "Wtop (W at z/H = 0.6) over Wtop at Bo = 0: {:.3f} ± {:.3f} (se, {} packings){}",
+            e.paper_width_ratio.mean, standard_error(e.paper_width_ratio), e.paper_width_ratio.n,
+            paper_says(pc ? fmt::format("{:.3f}", pc->width_ratio) : ""));
+      }
+      out.push_back(c);
+    }
+    if (e.Bo.mean > 2.0) {
+      ClaimVerdict c{
+          fmt::format("above Bo = 2 the band at least 20 % wider than at Bo = 0 ({})", kc_label(e)),
+          V::not_tested, ""};
+      if (!too_few(e.paper_width_ratio, c)) {
+        c.verdict = signed_verdict(e.paper_width_ratio, 1.2, +1);
+        c.evidence = fmt::format("the same ratio {:.3f} ± {:.3f} against 1.2{}",
+                                 e.paper_width_ratio.mean, standard_error(e.paper_width_ratio),
+                                 paper_says(pc ? fmt::format("{:.3f}", pc->width_ratio) : ""));
+      }
+      out.push_back(c);
+    }
+    {
+      ClaimVerdict c{fmt::format("above Bo = 1 the band lies further inward ({})", kc_label(e)),
+                     V::not_tested, ""};
+      if (!too_few(e.centre_shift_m, c)) {
+        c.verdict = signed_verdict(e.centre_shift_m, 0.0, -1);
+        c.evidence = fmt::format("Rc at the top moves by {:+.2f} ± {:.2f} mm (se, {} packings)",
+                                 1e3 * e.centre_shift_m.mean,
+                                 1e3 * standard_error(e.centre_shift_m), e.centre_shift_m.n);
+      }
+      out.push_back(c);
+    }
+    {
+      ClaimVerdict c{fmt::format("above Bo = 1 beta falls and gamma rises ({})", kc_label(e)),
+                     V::not_tested, ""};
+      if (!too_few(e.beta_change, c) && !too_few(e.gamma_change, c)) {
+        const V b = signed_verdict(e.beta_change, 0.0, -1);
+        const V g = signed_verdict(e.gamma_change, 0.0, +1);
+        c.verdict = (b == V::fails || g == V::fails)   ? V::fails
+                    : (b == V::holds && g == V::holds) ? V::holds
+                                                       : V::unresolved;
+        c.evidence = fmt::format(
+            "beta {:+.3f} ± {:.3f}, gamma {:+.3f} ± {:.3f} (se, {} packings){}", e.beta_change.mean,
+            standard_error(e.beta_change), e.gamma_change.mean, standard_error(e.gamma_change),
+            e.beta_change.n,
+            paper_says(pc ? fmt::format("{:+.3f}, {:+.3f}", pc->beta_change, pc->gamma_change)
+                          : ""));
+      }
+      out.push_back(c);
+    }
+  }
+
+  {
+    ClaimVerdict c{"<f> does not depend on kc", V::not_tested,
+                   "needs force statistics of two kc or more"};
+    std::vector<double> means;
+    for (const auto &r : t.rows)
+      if (r.force_ratio_to_shaebani.n > 0) means.push_back(r.force_ratio_to_shaebani.mean);
+    if (means.size() >= 2) {
+      const double mean = scatter_of(means).mean;
+      double worst = 0.0;
+      for (const double x : means) worst = std::max(worst, std::abs(x / mean - 1.0));
+      c.verdict = worst <= 0.05 ? V::holds : V::fails;
+      c.evidence = fmt::format("<f>/<f>_Shaebani {:.3f} on average over {} kc, every kc's mean "
+                               "at most {:.1f} % from it (tolerance 5 %)",
+                               mean, means.size(), 100.0 * worst);
+    }
+    out.push_back(c);
+  }
+  return out;
+}
+
+} // namespace splitbottom
