@@ -236,6 +236,7 @@ struct CompareArgs {
   std::vector<double> kcs;         // the kc compared [N/m]; empty: the first reference's
   std::string markdown_out, csv_out;
   std::string paper_csv, side_by_side_out; // Table I over the references, the paper's next to it
+  std::string effects_plot_out, gnuplot = "gnuplot";
 };
 CLI::App *add_compare_command(CLI::App &app, CompareArgs &args);
 int run_compare(const CompareArgs &args);

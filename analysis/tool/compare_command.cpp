@@ -1,6 +1,7 @@
 // `sbtool compare`: parameter variants against the scatter of independent reference runs.
 
 #include "commands.hpp"
+#include "gnuplot.hpp"
 #include "snapshot_args.hpp"
 
 #include "splitbottom/packing_table.hpp"
@@ -8,16 +9,22 @@
 
 #include <fmt/format.h>
 
+#include <filesystem>
+#include <optional>
+#include <stdexcept>
+
 namespace sbtool {
 namespace {
 
+namespace fs = std::filesystem;
+
 // Table I over the references and the claims, then the same with every packing's laws fitted over
 // the paper's z/H range of each kc where that differs from ours.
-std::string table_over_packings(const std::vector<splitbottom::VariantMeasures> &references,
+std::string table_over_packings(const splitbottom::PackingTable &t,
+                                const std::vector<splitbottom::VariantMeasures> &references,
                                 const std::vector<splitbottom::PaperRow> &paper,
                                 const std::vector<double> &kcs)
 {
-  const auto t = splitbottom::tabulate_packings(references, kcs);
   std::string s = splitbottom::packing_table_markdown(t, paper) +
                   "\nThe paper's claims, judged at two standard errors over packings:\n\n" +
                   splitbottom::claims_markdown(splitbottom::judge_claims_over_packings(t, paper));
@@ -36,6 +43,57 @@ std::string table_over_packings(const std::vector<splitbottom::VariantMeasures> 
          "\nThe same with every packing's laws fitted over the paper's z/H range of each kc:\n\n" +
          splitbottom::packing_table_markdown(tp, paper) + "\n" +
          splitbottom::claims_markdown(splitbottom::judge_claims_over_packings(tp, paper));
+}
+
+// The effect of cohesion against Bo, ours (mean ± se over packings) and the paper's (its rows
+// against its Bo = 0 row): the width ratio in the paper's convention, the centre's shift, and the
+// changes of beta and gamma.
+std::string write_effects_plot(const splitbottom::PackingTable &t,
+                               const std::vector<splitbottom::PaperRow> &paper, const fs::path &dir)
+{
+  if (t.effects.empty())
+    throw std::runtime_error("sbtool compare --effects-plot: no kc above the lowest that a "
+                             "packing ran with it: nothing to plot");
+  const fs::path ours = dir / "ours.dat", theirs = dir / "paper.dat";
+  {
+    auto out = open_file(ours);
+    out << "# kc Bo Bo_se ratio se shift_mm se dbeta se dgamma se packings\n";
+    for (const auto &e : t.effects)
+      out << fmt::format("{} {} {} {} {} {} {} {} {} {} {} {}\n", e.kc_N_per_m, e.Bo.mean,
+                         splitbottom::standard_error(e.Bo), e.paper_width_ratio.mean,
+                         splitbottom::standard_error(e.paper_width_ratio),
+                         1e3 * e.centre_shift_m.mean,
+                         1e3 * splitbottom::standard_error(e.centre_shift_m), e.beta_change.mean,
+                         splitbottom::standard_error(e.beta_change), e.gamma_change.mean,
+                         splitbottom::standard_error(e.gamma_change), e.width_ratio.n);
+  }
+  {
+    auto out = open_file(theirs);
+    out << "# Bo ratio dbeta dgamma\n";
+    if (const auto *p0 = splitbottom::paper_row_of(paper, t.kc_lo))
+      for (const auto &p : paper)
+        out << fmt::format("{} {} {} {}\n", p.Bo, p.Wtop_m / p0->Wtop_m, p.beta - p0->beta,
+                           p.gamma - p0->gamma);
+  }
+  const auto o = gp_quote(ours.string()), q = gp_quote(theirs.string());
+  std::string s = "set multiplot layout 2,2\nset key top left\nset xlabel 'Bo'\n";
+  s += "set xrange [-0.25:*]\nset offsets 0, graph 0.05, graph 0.1, graph 0.1\n";
+  auto panel = [&](const std::string &ylabel, int col, int paper_col, const char *level) {
+    std::string p = fmt::format("set ylabel {}\n", gp_quote(ylabel));
+    p += fmt::format("plot {} with lines dt 2 lc 'gray' notitle, ", level);
+    p += fmt::format("{} using 2:{}:3:{} with xyerrorbars pt 7 lc 'blue' title 'ours (mean ± se "
+                     "over packings)'",
+                     o, col, col + 1);
+    if (paper_col > 0)
+      p +=
+          fmt::format(", {} using 1:{} with linespoints pt 6 lc 'red' title 'paper'", q, paper_col);
+    return p + "\n";
+  };
+  s += panel("Wtop / Wtop(Bo = 0) (the paper's convention)", 4, 2, "1");
+  s += panel("R_c shift at the top [mm]", 6, 0, "0");
+  s += panel("beta - beta(Bo = 0)", 8, 3, "0");
+  s += panel("gamma - gamma(Bo = 0)", 10, 4, "0");
+  return s + "unset multiplot\n";
 }
 
 } // namespace
@@ -74,13 +132,22 @@ CLI::App *add_compare_command(CLI::App &app, CompareArgs &args)
                   "the paper's, the effect of cohesion within each packing, and the paper's "
                   "claims judged on it at two standard errors over packings (markdown)")
       ->needs(paper);
+  cmd->add_option("--effects-plot", args.effects_plot_out,
+                  "Plot the effect of cohesion within each packing against Bo, ours (mean ± se "
+                  "over packings) and the paper's: Wtop ratio, centre shift, beta and gamma "
+                  "changes (.png or .svg)")
+      ->needs(paper);
+  cmd->add_option("--gnuplot", args.gnuplot, "gnuplot executable")->capture_default_str();
   return cmd;
 }
 
 int run_compare(const CompareArgs &args)
 {
-  if (!args.paper_csv.empty() && args.side_by_side_out.empty())
-    throw std::invalid_argument("--paper is read for --side-by-side FILE");
+  // gnuplot and the format are checked before anything is read or written
+  const auto job =
+      checked_job(args.gnuplot, args.effects_plot_out, 1300, 1000, "sbtool compare --effects-plot");
+  if (!args.paper_csv.empty() && args.side_by_side_out.empty() && args.effects_plot_out.empty())
+    throw std::invalid_argument("--paper is read for --side-by-side FILE or --effects-plot FILE");
   const auto paper = args.paper_csv.empty() ? std::vector<splitbottom::PaperRow>{}
                                             : splitbottom::read_paper_table_csv(args.paper_csv);
   std::vector<splitbottom::VariantMeasures> references, variants;
@@ -107,11 +174,19 @@ int run_compare(const CompareArgs &args)
   }
   // everything is computed before anything is written
   std::string side;
-  if (!args.side_by_side_out.empty()) side = table_over_packings(references, paper, args.kcs);
+  std::optional<splitbottom::PackingTable> table;
+  if (!paper.empty()) table = splitbottom::tabulate_packings(references, args.kcs);
+  if (!args.side_by_side_out.empty())
+    side = table_over_packings(*table, references, paper, args.kcs);
   fmt::print("{}", md);
   if (!args.markdown_out.empty()) open_output_file(args.markdown_out) << md;
   if (!args.csv_out.empty()) open_output_file(args.csv_out) << splitbottom::comparison_csv(c);
   if (!side.empty()) open_output_file(args.side_by_side_out) << side;
+  if (!job.out.empty()) {
+    WorkDir dir("");
+    run_gnuplot(job, dir, write_effects_plot(*table, paper, dir.path()));
+    fmt::print("wrote {}\n", fs::absolute(job.out).string());
+  }
   return exit_ok;
 }
 

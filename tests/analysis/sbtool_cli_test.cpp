@@ -225,6 +225,18 @@ TEST_F(SbtoolCli, CompareSetsTableIOverPackings)
   EXPECT_NEAR(std::stod(side.substr(at + 5)), -0.3, 0.03) << side.substr(claim, 300);
   // kc = 100 refitted over the paper's z/H range for it: a second table and claims
   EXPECT_CONTAINS(side, "The same with every packing's laws fitted over the paper's z/H range");
+  // the effects against Bo as a figure; a format gnuplot is not asked for fails before any output
+  EXPECT_EQ(run(refs + " --paper '" + paper + "' --side-by-side '" + path("side2.md") +
+                "' --effects-plot '" + path("effects.gif") + "'")
+                .exit_code,
+            2);
+  EXPECT_FALSE(fs::exists(path("side2.md")));
+  ASSERT_EQ(
+      run(refs + " --paper '" + paper + "' --effects-plot '" + path("effects.svg") + "'").exit_code,
+      0);
+  std::ifstream svg(path("effects.svg"));
+  const std::string plot((std::istreambuf_iterator<char>(svg)), std::istreambuf_iterator<char>());
+  EXPECT_CONTAINS(plot, "over packings");
 }
 
 TEST_F(SbtoolCli, TableCollectsFittedRuns)
