@@ -245,22 +245,12 @@ std::vector<ClaimVerdict> judge_claims_over_packings(const PackingTable &t,
     return true;
   };
 
+  const std::string over = "kc (means over packings)";
   {
-    ClaimVerdict c{"A1 = A2 = 0.5 at every Bo", V::not_tested, "no row with fitted amplitudes"};
-    double worst = 0.0;
-    std::size_t n = 0;
+    std::vector<std::pair<double, double>> amplitudes;
     for (const auto &r : t.rows)
-      if (r.A1.n > 0 && r.A2.n > 0) {
-        worst = std::max({worst, std::abs(r.A1.mean - 0.5), std::abs(r.A2.mean - 0.5)});
-        ++n;
-      }
-    if (n > 0) {
-      c.verdict = worst <= 0.02 ? V::holds : V::fails;
-      c.evidence = fmt::format("the means of A1 and A2 at most {:.3f} from 0.5 over {} kc "
-                               "(tolerance 0.02)",
-                               worst, n);
-    }
-    out.push_back(c);
+      if (r.A1.n > 0 && r.A2.n > 0) amplitudes.emplace_back(r.A1.mean, r.A2.mean);
+    out.push_back(amplitudes_claim(amplitudes, over));
   }
 
   // the bar of Bo = 0 against the paper's row of the lowest kc
@@ -384,21 +374,10 @@ std::vector<ClaimVerdict> judge_claims_over_packings(const PackingTable &t,
   }
 
   {
-    ClaimVerdict c{"<f> does not depend on kc", V::not_tested,
-                   "needs force statistics of two kc or more"};
     std::vector<double> means;
     for (const auto &r : t.rows)
       if (r.force_ratio_to_shaebani.n > 0) means.push_back(r.force_ratio_to_shaebani.mean);
-    if (means.size() >= 2) {
-      const double mean = scatter_of(means).mean;
-      double worst = 0.0;
-      for (const double x : means) worst = std::max(worst, std::abs(x / mean - 1.0));
-      c.verdict = worst <= 0.05 ? V::holds : V::fails;
-      c.evidence = fmt::format("<f>/<f>_Shaebani {:.3f} on average over {} kc, every kc's mean "
-                               "at most {:.1f} % from it (tolerance 5 %)",
-                               mean, means.size(), 100.0 * worst);
-    }
-    out.push_back(c);
+    out.push_back(mean_force_claim(means, over));
   }
   return out;
 }

@@ -200,6 +200,37 @@ const char *to_string(ClaimVerdict::Verdict v)
   return "?";
 }
 
+ClaimVerdict amplitudes_claim(const std::vector<std::pair<double, double>> &a1_a2,
+                              const std::string &over)
+{
+  ClaimVerdict c{"A1 = A2 = 0.5 at every Bo", ClaimVerdict::Verdict::not_tested,
+                 "no " + over + " with fitted amplitudes"};
+  if (a1_a2.empty()) return c;
+  double worst = 0.0;
+  for (const auto &[a1, a2] : a1_a2)
+    worst = std::max({worst, std::abs(a1 - 0.5), std::abs(a2 - 0.5)});
+  c.verdict = worst <= 0.02 ? ClaimVerdict::Verdict::holds : ClaimVerdict::Verdict::fails;
+  c.evidence = fmt::format("A1 and A2 at most {:.3f} from 0.5 over {} {} (tolerance 0.02)", worst,
+                           a1_a2.size(), over);
+  return c;
+}
+
+ClaimVerdict mean_force_claim(const std::vector<double> &ratios, const std::string &over)
+{
+  ClaimVerdict c{"<f> does not depend on kc", ClaimVerdict::Verdict::not_tested,
+                 "needs force statistics of two " + over + " or more"};
+  if (ratios.size() < 2) return c;
+  double mean = 0.0;
+  for (const double x : ratios) mean += x / static_cast<double>(ratios.size());
+  double worst = 0.0;
+  for (const double x : ratios) worst = std::max(worst, std::abs(x / mean - 1.0));
+  c.verdict = worst <= 0.05 ? ClaimVerdict::Verdict::holds : ClaimVerdict::Verdict::fails;
+  c.evidence = fmt::format("<f>/<f>_Shaebani {:.3f} on average over {} {}, at most {:.1f} % "
+                           "from it (tolerance 5 %)",
+                           mean, ratios.size(), over, 100.0 * worst);
+  return c;
+}
+
 std::vector<ClaimVerdict> judge_claims(const std::vector<SweepRow> &ours,
                                        const std::vector<PaperRow> &paper)
 {
@@ -220,22 +251,10 @@ std::vector<ClaimVerdict> judge_claims(const std::vector<SweepRow> &ours,
   std::vector<ClaimVerdict> out;
 
   {
-    ClaimVerdict c{"A1 = A2 = 0.5 at every Bo", V::not_tested, ""};
-    double worst = 0.0;
-    std::size_t n = 0;
+    std::vector<std::pair<double, double>> amplitudes;
     for (const auto *r : rows)
-      if (r->A1 && r->A2) {
-        worst = std::max({worst, std::abs(r->A1->value - 0.5), std::abs(r->A2->value - 0.5)});
-        ++n;
-      }
-    if (n > 0) {
-      c.verdict = worst <= 0.02 ? V::holds : V::fails;
-      c.evidence =
-          fmt::format("A1 and A2 at most {:.3f} from 0.5 over {} rows (tolerance 0.02)", worst, n);
-    } else {
-      c.evidence = "no row with fitted amplitudes";
-    }
-    out.push_back(c);
+      if (r->A1 && r->A2) amplitudes.emplace_back(r->A1->value, r->A2->value);
+    out.push_back(amplitudes_claim(amplitudes, "rows"));
   }
 
   const SweepRow *zero = rows.empty() || bo(rows.front()) != 0.0 ? nullptr : rows.front();
@@ -326,23 +345,10 @@ std::vector<ClaimVerdict> judge_claims(const std::vector<SweepRow> &ours,
     out.push_back(c);
   }
   {
-    ClaimVerdict c{"<f> does not depend on kc", V::not_tested, ""};
     std::vector<double> ratios;
     for (const auto *r : rows)
       if (r->force_layers > 0) ratios.push_back(r->force_ratio_to_shaebani);
-    if (ratios.size() >= 2) {
-      double mean = 0.0;
-      for (const double x : ratios) mean += x / static_cast<double>(ratios.size());
-      double worst = 0.0;
-      for (const double x : ratios) worst = std::max(worst, std::abs(x / mean - 1.0));
-      c.verdict = worst <= 0.05 ? V::holds : V::fails;
-      c.evidence = fmt::format("<f>/<f>_Shaebani {:.3f} on average over {} rows, at most {:.1f} % "
-                               "from it (tolerance 5 %)",
-                               mean, ratios.size(), 100.0 * worst);
-    } else {
-      c.evidence = "needs force statistics of two rows or more";
-    }
-    out.push_back(c);
+    out.push_back(mean_force_claim(ratios, "rows"));
   }
   return out;
 }

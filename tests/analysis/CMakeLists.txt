@@ -47,3 +47,8 @@ target_compile_definitions(sbtool_cli_tests PRIVATE
   SBTOOL_TEST_WORKDIR="${CMAKE_CURRENT_BINARY_DIR}/sbtool_cli_work")
 add_dependencies(sbtool_cli_tests sbtool)
 gtest_discover_tests(sbtool_cli_tests)
+
+# The committed Table I over packings regenerates from the committed analyses (bench/table1.sh).
+add_test(NAME table1_regenerates
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/table1-regenerates.sh ${CMAKE_CURRENT_BINARY_DIR}/table1_work)
+set_tests_properties(table1_regenerates PROPERTIES ENVIRONMENT "SBTOOL=$<TARGET_FILE:sbtool>")

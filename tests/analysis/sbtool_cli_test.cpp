@@ -184,26 +184,33 @@ TEST_F(SbtoolCli, ThermoPrintsTheAskedColumnsOfTheLastRun)
   EXPECT_EQ(run("thermo --log " + path("none.log") + " --column Step").exit_code, 2);
 }
 
+// One "run" of a sweep in `dir` as bench/analyse-run.sh leaves it: a synthetic profile with
+// Unger's beta, fitted by sbtool fit, its scene.env and a global Bond number.
+::testing::AssertionResult fitted_run(const fs::path &dir, const std::string &kc,
+                                      const std::string &beta, const std::string &bond)
+{
+  fs::create_directories(dir);
+  const auto profile = (dir / "profile.csv").string();
+  if (const auto r = run("synth --beta " + beta + " --out '" + profile + "'"); r.exit_code != 0)
+    return ::testing::AssertionFailure() << "synth: " << r.output;
+  if (const auto r = run("fit --profile '" + profile + "' " + kGeometry + " --json '" +
+                         (dir / "fit.json").string() + "'");
+      r.exit_code != 0)
+    return ::testing::AssertionFailure() << "fit: " << r.output;
+  std::ofstream(dir / "scene.env") << "scene=half\nkc=" << kc << "\nnp=2\n";
+  std::ofstream(dir / "bond.json") << R"({"global": {"status": "ok", "bond_number": )" << bond
+                                   << R"(, "bond_number_error": 0.1, "mean_radius_m": 0.0011}})";
+  return ::testing::AssertionSuccess();
+}
+
 TEST_F(SbtoolCli, CompareSetsTableIOverPackings)
 {
   // two "packings", each a kc = 0 and a kc = 100 run: synthetic profiles fitted by sbtool fit,
   // beta falling by 0.3 in each
   for (const auto &[packing, beta0, beta100] :
        {std::tuple{"pa", "2.5", "2.2"}, std::tuple{"pb", "2.6", "2.3"}}) {
-    for (const auto &[kc, beta] : {std::pair{"0", beta0}, std::pair{"100", beta100}}) {
-      const auto dir = dir_ / packing / (std::string("kc") + kc);
-      fs::create_directories(dir);
-      const auto profile = (dir / "profile.csv").string();
-      ASSERT_EQ(run(std::string("synth --beta ") + beta + " --out '" + profile + "'").exit_code, 0);
-      ASSERT_EQ(run("fit --profile '" + profile + "' " + kGeometry + " --json '" +
-                    (dir / "fit.json").string() + "'")
-                    .exit_code,
-                0);
-      std::ofstream(dir / "scene.env") << "scene=half\nkc=" << kc << "\nnp=2\n";
-      std::ofstream(dir / "bond.json")
-          << R"({"global": {"status": "ok", "bond_number": )" << (kc[0] == '0' ? "0" : "2.8")
-          << R"(, "bond_number_error": 0.1, "mean_radius_m": 0.0011}})";
-    }
+    ASSERT_TRUE(fitted_run(dir_ / packing / "kc0", "0", beta0, "0"));
+    ASSERT_TRUE(fitted_run(dir_ / packing / "kc100", "100", beta100, "2.8"));
   }
   const std::string paper = SPLITBOTTOM_SOURCE_DIR "/bench/paper/table1.csv";
   const std::string refs =
@@ -242,20 +249,8 @@ TEST_F(SbtoolCli, CompareSetsTableIOverPackings)
 TEST_F(SbtoolCli, TableCollectsFittedRuns)
 {
   // two "runs" of a sweep: synthetic profiles with beta 2.5 and 2.2, fitted by sbtool fit
-  for (const auto &[kc, beta] : {std::pair{"0", "2.5"}, {"100", "2.2"}}) {
-    const auto dir = dir_ / (std::string("kc") + kc);
-    fs::create_directories(dir);
-    const auto profile = (dir / "profile.csv").string();
-    ASSERT_EQ(run(std::string("synth --beta ") + beta + " --out '" + profile + "'").exit_code, 0);
-    ASSERT_EQ(run("fit --profile '" + profile + "' " + kGeometry + " --json '" +
-                  (dir / "fit.json").string() + "'")
-                  .exit_code,
-              0);
-    std::ofstream(dir / "scene.env") << "scene=half\nkc=" << kc << "\nnp=2\n";
-    std::ofstream(dir / "bond.json")
-        << R"({"global": {"status": "ok", "bond_number": )" << (kc[0] == '0' ? "0" : "2.5")
-        << R"(, "bond_number_error": 0.1, "mean_radius_m": 0.0011}})";
-  }
+  ASSERT_TRUE(fitted_run(dir_ / "kc0", "0", "2.5", "0"));
+  ASSERT_TRUE(fitted_run(dir_ / "kc100", "100", "2.2", "2.5"));
   // given in the other order: the table sorts by kc
   auto r = run("table --in '" + path("kc100") + "' --in '" + path("kc0") + "' --markdown '" +
                path("table.md") + "' --csv '" + path("table.csv") + "'");

@@ -9,6 +9,7 @@
 #include <iosfwd>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace splitbottom {
@@ -83,5 +84,12 @@ const char *to_string(ClaimVerdict::Verdict v);
 std::vector<ClaimVerdict> judge_claims(const std::vector<SweepRow> &ours,
                                        const std::vector<PaperRow> &paper = {});
 std::string claims_markdown(const std::vector<ClaimVerdict> &claims);
+
+// The two claims on plain values, one rule for a sweep's rows and for kc over packings (`over`
+// names what the values are, e.g. "rows"): A1 = A2 = 0.5 within 0.02 for every (A1, A2) pair;
+// <f>/<f>_Shaebani within 5 % of the values' mean for every value (at least two).
+ClaimVerdict amplitudes_claim(const std::vector<std::pair<double, double>> &a1_a2,
+                              const std::string &over);
+ClaimVerdict mean_force_claim(const std::vector<double> &ratios, const std::string &over);
 
 } // namespace splitbottom
