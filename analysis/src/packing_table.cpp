@@ -133,7 +133,7 @@ PackingTable tabulate_packings(const std::vector<VariantMeasures> &packings,
   for (const double kc : chosen) {
     PackingRow row;
     row.kc_N_per_m = kc;
-    Column bo, a1, a2, beta, gamma, wtop, w_top, rc_top, forces;
+    Column bo, a1, a2, height, beta, gamma, wtop, w_top, rc_top, forces;
     CohesionEffect e;
     e.kc_N_per_m = kc;
     Column e_bo, ratio, paper_ratio, shift, dbeta, dgamma;
@@ -148,6 +148,7 @@ PackingTable tabulate_packings(const std::vector<VariantMeasures> &packings,
       bo.xs.push_back(bond_of(*r));
       a1.add(r->A1);
       a2.add(r->A2);
+      height.xs.push_back(r->H_m);
       beta.add(r->beta);
       gamma.add(r->gamma);
       wtop.add(paper_wtop(*r));
@@ -168,6 +169,7 @@ PackingTable tabulate_packings(const std::vector<VariantMeasures> &packings,
     row.Bo = bo.scatter();
     row.A1 = a1.scatter();
     row.A2 = a2.scatter();
+    row.H_m = height.scatter();
     row.beta = beta.scatter();
     row.gamma = gamma.scatter();
     row.Wtop_m = wtop.scatter();
@@ -191,22 +193,24 @@ std::string packing_table_markdown(const PackingTable &t, const std::vector<Pape
 {
   std::string s = fmt::format(
       "Table I over {} packings ({}): ours as mean ± sd (packings) per kc, the paper's row below "
-      "(Wtop: Ries' law below Bo = 1, W at z/H = 0.6 above, as the paper takes it):\n\n",
+      "(Wtop: Ries' law below Bo = 1, W at z/H = 0.6 above, as the paper takes it; H from the "
+      "floor, z/H from the top of the glued bottom layer when the fits say so):\n\n",
       t.packings.size(), packing_list(t.packings));
-  s += "| kc (N/m) | | Bo | A1 | A2 | beta | z/H range | Wtop (mm) | gamma | W at the top (mm) | "
-       "Rc at the top (mm) | <f>/<f>_Shaebani |\n|---|---|---|---|---|---|---|---|---|---|---|"
-       "---|\n";
+  s += "| kc (N/m) | | Bo | A1 | A2 | H (mm) | beta | z/H range | Wtop (mm) | gamma | W at the top "
+       "(mm) | Rc at the top (mm) | <f>/<f>_Shaebani |\n|---|---|---|---|---|---|---|---|---|---|"
+       "---|---|---|\n";
   for (const auto &r : t.rows) {
-    s +=
-        fmt::format("| {:g} | ours | {} | {} | {} | {} | {:g}-{:g} | {} | {} | {} | {} | {} |\n",
-                    r.kc_N_per_m, sd_text(r.Bo, 1.0, "{:.2f}"), sd_text(r.A1), sd_text(r.A2),
-                    sd_text(r.beta), r.zmin_over_H, r.zmax_over_H, sd_text(r.Wtop_m, 1e3, "{:.2f}"),
-                    sd_text(r.gamma), sd_text(r.W_top_m, 1e3, "{:.2f}"),
-                    sd_text(r.Rc_top_m, 1e3, "{:.2f}"), sd_text(r.force_ratio_to_shaebani));
+    s += fmt::format(
+        "| {:g} | ours | {} | {} | {} | {} | {} | {:g}-{:g} | {} | {} | {} | {} | {} |\n",
+        r.kc_N_per_m, sd_text(r.Bo, 1.0, "{:.2f}"), sd_text(r.A1), sd_text(r.A2),
+        sd_text(r.H_m, 1e3, "{:.1f}"), sd_text(r.beta), r.zmin_over_H, r.zmax_over_H,
+        sd_text(r.Wtop_m, 1e3, "{:.2f}"), sd_text(r.gamma), sd_text(r.W_top_m, 1e3, "{:.2f}"),
+        sd_text(r.Rc_top_m, 1e3, "{:.2f}"), sd_text(r.force_ratio_to_shaebani));
     if (const auto *p = paper_row_of(paper, r.kc_N_per_m))
-      s += fmt::format("| | paper | {:g} | {:g} | {:g} | {:g} | {:g}-{:g} | {:g} | {:g} | | | |\n",
-                       p->Bo, p->A1.value, p->A2.value, p->beta, p->zmin_over_H, p->zmax_over_H,
-                       1e3 * p->Wtop_m, p->gamma);
+      s += fmt::format(
+          "| | paper | {:g} | {:g} | {:g} | {:g} | {:g} | {:g}-{:g} | {:g} | {:g} | | | |\n", p->Bo,
+          p->A1.value, p->A2.value, 1e3 * p->H_m, p->beta, p->zmin_over_H, p->zmax_over_H,
+          1e3 * p->Wtop_m, p->gamma);
   }
   if (t.effects.empty()) return s;
   s += fmt::format(

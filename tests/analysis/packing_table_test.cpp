@@ -24,6 +24,7 @@ SweepRow row(double kc, double bo, double beta, double gamma, double W_top, doub
   r.bond_number = Measured{bo, 0.01};
   r.A1 = Measured{0.5, 0.002};
   r.A2 = Measured{0.5, 0.002};
+  r.H_m = 0.038;
   r.zmin_over_H = 0.1;
   r.zmax_over_H = 0.9;
   r.beta = Measured{beta, 0.01};
@@ -80,8 +81,10 @@ TEST(PackingTable, ColumnsAreMeanAndSdOverThePackingsThatRanEachKc)
   EXPECT_NEAR(t.rows[2].Rc_top_m.sd, 0.002 / std::sqrt(2.0), 1e-12);
   const auto md = packing_table_markdown(t, paper());
   EXPECT_CONTAINS(md, "Table I over 3 packings (s1, s2, s3)");
-  EXPECT_CONTAINS(md, "| 0 | ours | 0.00 ± 0.00 (3) |");
-  EXPECT_CONTAINS(md, "| | paper | 2.85 | 0.49 | 0.502 | 2.259 | 0.1-0.6 | 16 | 0.713 | | | |");
+  EXPECT_CONTAINS(md, "| 0 | ours | 0.00 ± 0.00 (3) | 0.500 ± 0.000 (3) | 0.500 ± 0.000 (3) | "
+                      "38.0 ± 0.0 (3) | 2.553 ± 0.058 (3) | 0.1-0.9 |");
+  EXPECT_CONTAINS(md,
+                  "| | paper | 2.85 | 0.49 | 0.502 | 36.9 | 2.259 | 0.1-0.6 | 16 | 0.713 | | | |");
   // the effect, mean ± se: beta changes by -0.26 on s1 and -0.36 on s2
   EXPECT_CONTAINS(md, "| 100 | ours | 2.85 ± 0.00 (2) | 1.368 ± 0.000 (2) | 1.368 ± 0.000 (2) | "
                       "-5.00 ± 0.00 (2) | -0.310 ± 0.050 (2) | +0.200 ± 0.000 (2) |");

@@ -223,7 +223,8 @@ TEST_F(SbtoolCli, CompareSetsTableIOverPackings)
   std::ifstream in(path("side.md"));
   const std::string side((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   EXPECT_CONTAINS(side, "Table I over 2 packings (pa, pb)");
-  EXPECT_CONTAINS(side, "| | paper | 2.85 | 0.49 | 0.502 | 2.259 | 0.1-0.6 | 16 | 0.713 | | | |");
+  EXPECT_CONTAINS(side,
+                  "| | paper | 2.85 | 0.49 | 0.502 | 36.9 | 2.259 | 0.1-0.6 | 16 | 0.713 | | | |");
   // the claim on beta carries the change within each packing, -0.3 on both
   const auto claim = side.find("| above Bo = 1 beta falls and gamma rises (kc = 100, Bo 2.80) |");
   ASSERT_NE(claim, std::string::npos) << side;

@@ -18,8 +18,8 @@ namespace splitbottom {
 // One kc over the packings that ran it.
 struct PackingRow {
   double kc_N_per_m = 0.0;
-  std::vector<std::string> packings; // their folders' names
-  Scatter Bo, A1, A2, beta, gamma;
+  std::vector<std::string> packings;    // their folders' names
+  Scatter Bo, A1, A2, H_m, beta, gamma; // H [m]: the filling height above the floor
   // Wtop [m] in the paper's convention: Ries' law below Bo = 1, the width at z/H = 0.6 above
   // (each packing's own Bo decides)
   Scatter Wtop_m;
