@@ -98,6 +98,14 @@ V signed_verdict(const Scatter &s, double bound, int sign)
   return side == 0 ? V::unresolved : side == sign ? V::holds : V::fails;
 }
 
+// Where the mean of s lies against centre ± tol at two standard errors: +1 inside, -1 outside,
+// 0 when the interval crosses an edge.
+int inside_of(const Scatter &s, double centre, double tol)
+{
+  const double two_se = 2.0 * standard_error(s), off = std::abs(s.mean - centre);
+  return off + two_se <= tol ? 1 : off - two_se > tol ? -1 : 0;
+}
+
 std::string kc_label(const CohesionEffect &e)
 {
   return fmt::format("kc = {:g}, Bo {:.2f}", e.kc_N_per_m, e.Bo.mean);
@@ -266,13 +274,11 @@ std::vector<ClaimVerdict> judge_claims_over_packings(const PackingTable &t,
                                  tol * scale, unit, target * scale, unit),
                      V::not_tested, ""};
       if (!too_few(s, c)) {
-        // holds when the whole interval lies within the bar, fails when it lies outside
-        const double two_se = 2.0 * standard_error(s);
-        const double off = std::abs(s.mean - target);
-        c.verdict = off + two_se <= tol ? V::holds : off - two_se > tol ? V::fails : V::unresolved;
+        const int inside = inside_of(s, target, tol);
+        c.verdict = inside > 0 ? V::holds : inside < 0 ? V::fails : V::unresolved;
         c.evidence =
             fmt::format("{:.4g} ± {:.2g} (se, {} packings): {:+.3g}{} from it", s.mean * scale,
-                        two_se / 2.0 * scale, s.n, (s.mean - target) * scale, unit);
+                        standard_error(s) * scale, s.n, (s.mean - target) * scale, unit);
       }
       out.push_back(c);
     };
@@ -296,12 +302,8 @@ std::vector<ClaimVerdict> judge_claims_over_packings(const PackingTable &t,
         fmt::format("below Bo = 1 the band does not depend on cohesion ({})", kc_label(e)),
         V::not_tested, ""};
     if (!too_few(e.width_ratio, c) && !too_few(e.beta_change, c)) {
-      // per measure: inside the tolerance at two se (+1), outside it (-1), or neither (0)
-      auto within = [](const Scatter &s, double centre, double tol) {
-        const double two_se = 2.0 * standard_error(s), off = std::abs(s.mean - centre);
-        return off + two_se <= tol ? 1 : off - two_se > tol ? -1 : 0;
-      };
-      const int w = within(e.width_ratio, 1.0, flat_w), b = within(e.beta_change, 0.0, flat_beta);
+      const int w = inside_of(e.width_ratio, 1.0, flat_w);
+      const int b = inside_of(e.beta_change, 0.0, flat_beta);
       c.verdict = (w < 0 || b < 0) ? V::fails : (w > 0 && b > 0) ? V::holds : V::unresolved;
       c.evidence =
           fmt::format("W at the top x{} ± {:.3f}, beta {:+.3f} ± {:.3f} (se, {} "
