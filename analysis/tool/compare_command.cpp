@@ -175,7 +175,8 @@ int run_compare(const CompareArgs &args)
   // everything is computed before anything is written
   std::string side;
   std::optional<splitbottom::PackingTable> table;
-  if (!paper.empty()) table = splitbottom::tabulate_packings(references, args.kcs);
+  if (!args.side_by_side_out.empty() || !args.effects_plot_out.empty())
+    table = splitbottom::tabulate_packings(references, args.kcs);
   if (!args.side_by_side_out.empty())
     side = table_over_packings(*table, references, paper, args.kcs);
   fmt::print("{}", md);
