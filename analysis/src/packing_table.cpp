@@ -28,9 +28,9 @@ double bond_of(const SweepRow &r)
 // Collects one value per packing where present.
 struct Column {
   std::vector<double> xs;
-  void add(const std::optional<Measured> &m, double scale = 1.0)
+  void add(const std::optional<Measured> &m)
   {
-    if (m) xs.push_back(m->value * scale);
+    if (m) xs.push_back(m->value);
   }
   void add(std::optional<double> x)
   {
@@ -39,7 +39,7 @@ struct Column {
   Scatter scatter() const { return scatter_of(xs); }
 };
 
-// "mean ± spread (n)", scaled; "—" for no value, the bare value for one.
+// "mean ± spread (n)", scaled; "—" for no value, "mean (1)" for one.
 std::string text(const Scatter &s, double spread, double scale = 1.0, const char *f = "{:.3f}")
 {
   if (s.n == 0) return "—";
