@@ -13,13 +13,6 @@ namespace {
 
 using V = ClaimVerdict::Verdict;
 
-const SweepRow *row_of(const VariantMeasures &v, double kc)
-{
-  for (const auto &r : v.rows)
-    if (r.kc_N_per_m == kc) return &r;
-  return nullptr;
-}
-
 double bond_of(const SweepRow &r)
 {
   return r.bond_number ? r.bond_number->value : 0.0;

@@ -40,13 +40,6 @@ std::optional<double> measure(const SweepRow &r, std::size_t k)
   }
 }
 
-const SweepRow *row_at(const VariantMeasures &v, double kc)
-{
-  for (const auto &r : v.rows)
-    if (r.kc_N_per_m == kc) return &r;
-  return nullptr;
-}
-
 std::string number(std::optional<double> v, const std::string &name)
 {
   if (!v) return "—";
@@ -78,6 +71,13 @@ VariantMeasures read_variant(const fs::path &folder)
   v.parameters = v.rows.front().parameters;
   v.base_height_m = v.rows.front().base_height_m;
   return v;
+}
+
+const SweepRow *row_of(const VariantMeasures &v, double kc)
+{
+  for (const auto &r : v.rows)
+    if (r.kc_N_per_m == kc) return &r;
+  return nullptr;
 }
 
 CohesionResponse cohesion_response(const SweepRow &lo, const SweepRow &hi)
@@ -255,7 +255,7 @@ Comparison compare_variants(const std::vector<VariantMeasures> &references,
     std::sort(kcs.begin(), kcs.end());
     kcs.erase(std::unique(kcs.begin(), kcs.end()), kcs.end());
     for (const double kc : kcs)
-      if (!row_at(first, kc))
+      if (!row_of(first, kc))
         throw std::invalid_argument(fmt::format(
             "comparison: kc = {:g} N/m: the first reference, {}, has no such run", kc, first.name));
     c.kcs = std::move(kcs);
@@ -276,12 +276,12 @@ Comparison compare_variants(const std::vector<VariantMeasures> &references,
   for (const auto &v : c.variants) {
     std::vector<std::optional<double>> values;
     for (const double kc : c.kcs) {
-      const SweepRow *r = row_at(v, kc);
+      const SweepRow *r = row_of(v, kc);
       for (std::size_t k = 0; k < std::size(kMeasures); ++k)
         values.push_back(r ? measure(*r, k) : std::nullopt);
     }
     // the cohesion response, at the top and per height, between the comparison's two kc
-    const SweepRow *lo = row_at(v, c.kc_lo), *hi = row_at(v, c.kc_hi);
+    const SweepRow *lo = row_of(v, c.kc_lo), *hi = row_of(v, c.kc_hi);
     const bool pair = lo && hi && c.kc_hi > c.kc_lo;
     const auto response = pair ? cohesion_response(*lo, *hi) : CohesionResponse{};
     values.push_back(response.width_ratio);

@@ -40,6 +40,8 @@ struct VariantMeasures {
 // Reads <folder>/kc*/ (each a folder read_sweep_row reads). Throws std::runtime_error naming the
 // folder when it has no kc*/ subfolder, or as read_sweep_row.
 VariantMeasures read_variant(const std::filesystem::path &folder);
+// The variant's row of kc [N/m], or nullptr.
+const SweepRow *row_of(const VariantMeasures &v, double kc);
 
 struct Scatter {
   std::size_t n = 0; // reference values present
