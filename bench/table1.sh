@@ -2,8 +2,9 @@
 # The paper's Table I over independent full-size packings of the paper's set, from the committed
 # analyses (nothing is run): per averaging window, every kc as mean ± sd over the packings that ran
 # it, the effect of cohesion within each packing (kc against kc = 0 of the same packing) as mean ±
-# se, the paper's claims judged on it at two standard errors over packings, and a figure of the
-# effects against Bo with the paper's (`sbtool compare --side-by-side --effects-plot`).
+# se, the paper's claims judged on its 95 % confidence interval over packings (Student's t), and a
+# figure of the effects against Bo with the paper's (`sbtool compare --side-by-side
+# --effects-plot`).
 #
 #   bench/table1.sh [--results DIR]      (default bench/results/table1)
 #
@@ -18,7 +19,7 @@ results=$here/results/table1
 while [[ $# -gt 0 ]]; do
   case $1 in
     --results) results=${2:?}; shift 2 ;;
-    -h|--help) sed -n '2,11p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,12p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "table1: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
 done

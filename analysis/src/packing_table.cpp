@@ -1,6 +1,7 @@
 #include "splitbottom/packing_table.hpp"
 
 #include <fmt/format.h>
+#include <gsl/gsl_cdf.h>
 
 #include <algorithm>
 #include <cmath>
@@ -73,17 +74,17 @@ std::optional<PaperChange> paper_change(const std::vector<PaperRow> &paper, doub
   return PaperChange{hi->Wtop_m / lo->Wtop_m, hi->beta - lo->beta, hi->gamma - lo->gamma};
 }
 
-// Where the mean of s lies against a bound at two standard errors: +1 above it, -1 below, 0 when
-// the interval holds the bound.
+// Where the 95 % interval of the mean of s lies against a bound: +1 above it, -1 below, 0 when
+// it holds the bound.
 int side_of(const Scatter &s, double bound)
 {
-  const double two_se = 2.0 * standard_error(s);
-  if (s.mean - two_se > bound) return 1;
-  if (s.mean + two_se < bound) return -1;
+  const double h = confidence_half_width(s);
+  if (s.mean - h > bound) return 1;
+  if (s.mean + h < bound) return -1;
   return 0;
 }
 
-// A signed claim: holds when the effect lies beyond `bound` on the paper's side (sign) at two se,
+// A signed claim: holds when the 95 % interval lies beyond `bound` on the paper's side (sign),
 // fails when on the other, else unresolved.
 V signed_verdict(const Scatter &s, double bound, int sign)
 {
@@ -91,12 +92,19 @@ V signed_verdict(const Scatter &s, double bound, int sign)
   return side == 0 ? V::unresolved : side == sign ? V::holds : V::fails;
 }
 
-// Where the mean of s lies against centre ± tol at two standard errors: +1 inside, -1 outside,
-// 0 when the interval crosses an edge.
+// Where the 95 % interval of the mean of s lies against centre ± tol: +1 inside, -1 outside, 0
+// when it crosses an edge.
 int inside_of(const Scatter &s, double centre, double tol)
 {
-  const double two_se = 2.0 * standard_error(s), off = std::abs(s.mean - centre);
-  return off + two_se <= tol ? 1 : off - two_se > tol ? -1 : 0;
+  const double h = confidence_half_width(s), off = std::abs(s.mean - centre);
+  return off + h <= tol ? 1 : off - h > tol ? -1 : 0;
+}
+
+// "± se (95 % ± h)": the standard error and the half-width a verdict stands on.
+std::string pm(const Scatter &s, double scale = 1.0, const char *f = "{:.3f}")
+{
+  return fmt::format("± {} (95 % ± {})", fmt::format(fmt::runtime(f), standard_error(s) * scale),
+                     fmt::format(fmt::runtime(f), confidence_half_width(s) * scale));
 }
 
 std::string kc_label(const CohesionEffect &e)
@@ -109,6 +117,15 @@ std::string kc_label(const CohesionEffect &e)
 double standard_error(const Scatter &s)
 {
   return s.n > 1 ? s.sd / std::sqrt(static_cast<double>(s.n)) : 0.0;
+}
+
+double confidence_half_width(const Scatter &s, double level)
+{
+  if (!(level > 0.0 && level < 1.0))
+    throw std::invalid_argument(
+        fmt::format("confidence level {:g}: must lie strictly between 0 and 1", level));
+  if (s.n < 2) return 0.0;
+  return gsl_cdf_tdist_Pinv(0.5 * (1.0 + level), static_cast<double>(s.n - 1)) * standard_error(s);
 }
 
 PackingTable tabulate_packings(const std::vector<VariantMeasures> &packings,
@@ -232,10 +249,20 @@ std::string packing_table_markdown(const PackingTable &t, const std::vector<Pape
                        paper_row_of(paper, e.kc_N_per_m)->Bo, pc->width_ratio, pc->beta_change,
                        pc->gamma_change);
   }
-  if (std::any_of(t.effects.begin(), t.effects.end(),
-                  [](const CohesionEffect &e) { return e.width_ratio.n == 2; }))
-    s += "\nWith two packings a standard error is itself uncertain by about 71 %: a verdict that "
-         "rests on two is provisional.\n";
+  // the interval's width per number of packings, so that a reader sees why few packings cannot tell
+  std::set<std::size_t> ns;
+  if (!t.rows.empty() && t.rows.front().beta.n > 1) ns.insert(t.rows.front().beta.n); // Bo = 0 bars
+  for (const auto &e : t.effects)
+    if (e.width_ratio.n > 1) ns.insert(e.width_ratio.n);
+  if (!ns.empty()) {
+    std::string widths;
+    for (const auto n : ns)
+      widths += fmt::format("{}{:.2f} se for {} packings", widths.empty() ? "" : ", ",
+                            confidence_half_width(Scatter{n, 0.0, std::sqrt(double(n))}), n);
+    s += fmt::format("\nThe claims are judged on the 95 % confidence interval of the mean over "
+                     "packings (Student's t): {}.\n",
+                     widths);
+  }
   return s;
 }
 
@@ -269,9 +296,8 @@ std::vector<ClaimVerdict> judge_claims_over_packings(const PackingTable &t,
       if (!too_few(s, c)) {
         const int inside = inside_of(s, target, tol);
         c.verdict = inside > 0 ? V::holds : inside < 0 ? V::fails : V::unresolved;
-        c.evidence =
-            fmt::format("{:.4g} ± {:.2g} (se, {} packings): {:+.3g}{} from it", s.mean * scale,
-                        standard_error(s) * scale, s.n, (s.mean - target) * scale, unit);
+        c.evidence = fmt::format("{:.4g} {} (se, {} packings): {:+.3g}{} from it", s.mean * scale,
+                                 pm(s, scale, "{:.2g}"), s.n, (s.mean - target) * scale, unit);
       }
       out.push_back(c);
     };
@@ -299,12 +325,10 @@ std::vector<ClaimVerdict> judge_claims_over_packings(const PackingTable &t,
       const int b = inside_of(e.beta_change, 0.0, flat_beta);
       c.verdict = (w < 0 || b < 0) ? V::fails : (w > 0 && b > 0) ? V::holds : V::unresolved;
       c.evidence =
-          fmt::format("W at the top x{} ± {:.3f}, beta {:+.3f} ± {:.3f} (se, {} "
-                      "packings); the paper's own change below Bo = 1 at most {:.1f} % "
-                      "in Wtop and {:.3f} in beta",
-                      fmt::format("{:.3f}", e.width_ratio.mean), standard_error(e.width_ratio),
-                      e.beta_change.mean, standard_error(e.beta_change), e.width_ratio.n,
-                      100.0 * flat_w, flat_beta);
+          fmt::format("W at the top x{:.3f} {}, beta {:+.3f} {} (se, {} packings); the paper's "
+                      "own change below Bo = 1 at most {:.1f} % in Wtop and {:.3f} in beta",
+                      e.width_ratio.mean, pm(e.width_ratio), e.beta_change.mean, pm(e.beta_change),
+                      e.width_ratio.n, 100.0 * flat_w, flat_beta);
     }
     out.push_back(c);
   }
@@ -322,10 +346,10 @@ std::vector<ClaimVerdict> judge_claims_over_packings(const PackingTable &t,
                      ""};
       if (!too_few(e.paper_width_ratio, c)) {
         c.verdict = signed_verdict(e.paper_width_ratio, 1.0, +1);
-        c.evidence = fmt::format(
-            "Wtop (W at z/H = 0.6) over Wtop at Bo = 0: {:.3f} ± {:.3f} (se, {} packings){}",
-            e.paper_width_ratio.mean, standard_error(e.paper_width_ratio), e.paper_width_ratio.n,
-            paper_says(pc ? fmt::format("{:.3f}", pc->width_ratio) : ""));
+        c.evidence =
+            fmt::format("Wtop (W at z/H = 0.6) over Wtop at Bo = 0: {:.3f} {} (se, {} packings){}",
+                        e.paper_width_ratio.mean, pm(e.paper_width_ratio), e.paper_width_ratio.n,
+                        paper_says(pc ? fmt::format("{:.3f}", pc->width_ratio) : ""));
       }
       out.push_back(c);
     }
@@ -335,8 +359,8 @@ std::vector<ClaimVerdict> judge_claims_over_packings(const PackingTable &t,
           V::not_tested, ""};
       if (!too_few(e.paper_width_ratio, c)) {
         c.verdict = signed_verdict(e.paper_width_ratio, 1.2, +1);
-        c.evidence = fmt::format("the same ratio {:.3f} ± {:.3f} against 1.2{}",
-                                 e.paper_width_ratio.mean, standard_error(e.paper_width_ratio),
+        c.evidence = fmt::format("the same ratio {:.3f} {} against 1.2{}", e.paper_width_ratio.mean,
+                                 pm(e.paper_width_ratio),
                                  paper_says(pc ? fmt::format("{:.3f}", pc->width_ratio) : ""));
       }
       out.push_back(c);
@@ -346,9 +370,9 @@ std::vector<ClaimVerdict> judge_claims_over_packings(const PackingTable &t,
                      V::not_tested, ""};
       if (!too_few(e.centre_shift_m, c)) {
         c.verdict = signed_verdict(e.centre_shift_m, 0.0, -1);
-        c.evidence = fmt::format("Rc at the top moves by {:+.2f} ± {:.2f} mm (se, {} packings)",
-                                 1e3 * e.centre_shift_m.mean,
-                                 1e3 * standard_error(e.centre_shift_m), e.centre_shift_m.n);
+        c.evidence = fmt::format("Rc at the top moves by {:+.2f} {} mm (se, {} packings)",
+                                 1e3 * e.centre_shift_m.mean, pm(e.centre_shift_m, 1e3, "{:.2f}"),
+                                 e.centre_shift_m.n);
       }
       out.push_back(c);
     }
@@ -362,9 +386,8 @@ std::vector<ClaimVerdict> judge_claims_over_packings(const PackingTable &t,
                     : (b == V::holds && g == V::holds) ? V::holds
                                                        : V::unresolved;
         c.evidence = fmt::format(
-            "beta {:+.3f} ± {:.3f}, gamma {:+.3f} ± {:.3f} (se, {} packings){}", e.beta_change.mean,
-            standard_error(e.beta_change), e.gamma_change.mean, standard_error(e.gamma_change),
-            e.beta_change.n,
+            "beta {:+.3f} {}, gamma {:+.3f} {} (se, {} packings){}", e.beta_change.mean,
+            pm(e.beta_change), e.gamma_change.mean, pm(e.gamma_change), e.beta_change.n,
             paper_says(pc ? fmt::format("{:+.3f}, {:+.3f}", pc->beta_change, pc->gamma_change)
                           : ""));
       }

@@ -25,9 +25,10 @@ std::string table_over_packings(const splitbottom::PackingTable &t,
                                 const std::vector<splitbottom::PaperRow> &paper,
                                 const std::vector<double> &kcs)
 {
-  std::string s = splitbottom::packing_table_markdown(t, paper) +
-                  "\nThe paper's claims, judged at two standard errors over packings:\n\n" +
-                  splitbottom::claims_markdown(splitbottom::judge_claims_over_packings(t, paper));
+  std::string s =
+      splitbottom::packing_table_markdown(t, paper) +
+      "\nThe paper's claims, judged on the 95 % confidence interval over packings:\n\n" +
+      splitbottom::claims_markdown(splitbottom::judge_claims_over_packings(t, paper));
   auto as_paper = references;
   bool refitted = false;
   for (auto &v : as_paper) {
@@ -45,9 +46,9 @@ std::string table_over_packings(const splitbottom::PackingTable &t,
          splitbottom::claims_markdown(splitbottom::judge_claims_over_packings(tp, paper));
 }
 
-// The effect of cohesion against Bo, ours (mean ± se over packings) and the paper's (its rows
-// against its Bo = 0 row): the width ratio in the paper's convention, the centre's shift, and the
-// changes of beta and gamma.
+// The effect of cohesion against Bo, ours (mean and 95 % interval over packings) and the paper's
+// (its rows against its Bo = 0 row): the width ratio in the paper's convention, the centre's shift,
+// and the changes of beta and gamma.
 std::string write_effects_plot(const splitbottom::PackingTable &t,
                                const std::vector<splitbottom::PaperRow> &paper, const fs::path &dir)
 {
@@ -57,15 +58,16 @@ std::string write_effects_plot(const splitbottom::PackingTable &t,
   const fs::path ours = dir / "ours.dat", theirs = dir / "paper.dat";
   {
     auto out = open_file(ours);
-    out << "# kc Bo Bo_se ratio se shift_mm se dbeta se dgamma se packings\n";
+    // y error bars: the 95 % interval the claims are judged on; x: Bo's standard error
+    using splitbottom::confidence_half_width;
+    out << "# kc Bo Bo_se ratio ci95 shift_mm ci95 dbeta ci95 dgamma ci95 packings\n";
     for (const auto &e : t.effects)
       out << fmt::format("{} {} {} {} {} {} {} {} {} {} {} {}\n", e.kc_N_per_m, e.Bo.mean,
                          splitbottom::standard_error(e.Bo), e.paper_width_ratio.mean,
-                         splitbottom::standard_error(e.paper_width_ratio),
-                         1e3 * e.centre_shift_m.mean,
-                         1e3 * splitbottom::standard_error(e.centre_shift_m), e.beta_change.mean,
-                         splitbottom::standard_error(e.beta_change), e.gamma_change.mean,
-                         splitbottom::standard_error(e.gamma_change), e.width_ratio.n);
+                         confidence_half_width(e.paper_width_ratio), 1e3 * e.centre_shift_m.mean,
+                         1e3 * confidence_half_width(e.centre_shift_m), e.beta_change.mean,
+                         confidence_half_width(e.beta_change), e.gamma_change.mean,
+                         confidence_half_width(e.gamma_change), e.width_ratio.n);
   }
   {
     auto out = open_file(theirs);
@@ -81,8 +83,8 @@ std::string write_effects_plot(const splitbottom::PackingTable &t,
   auto panel = [&](const std::string &ylabel, int col, int paper_col, const char *level) {
     std::string p = fmt::format("set ylabel {}\n", gp_quote(ylabel));
     p += fmt::format("plot {} with lines dt 2 lc 'gray' notitle, ", level);
-    p += fmt::format("{} using 2:{}:3:{} with xyerrorbars pt 7 lc 'blue' title 'ours (mean ± se "
-                     "over packings)'",
+    p += fmt::format("{} using 2:{}:3:{} with xyerrorbars pt 7 lc 'blue' title 'ours (mean, 95 % "
+                     "interval over packings)'",
                      o, col, col + 1);
     if (paper_col > 0)
       p +=
@@ -130,12 +132,13 @@ CLI::App *add_compare_command(CLI::App &app, CompareArgs &args)
   cmd->add_option("--side-by-side", args.side_by_side_out,
                   "Write Table I over the references (every kc any of them ran, or --kc) next to "
                   "the paper's, the effect of cohesion within each packing, and the paper's "
-                  "claims judged on it at two standard errors over packings (markdown)")
+                  "claims judged on it at the 95 % confidence interval over packings (markdown)")
       ->needs(paper);
-  cmd->add_option("--effects-plot", args.effects_plot_out,
-                  "Plot the effect of cohesion within each packing against Bo, ours (mean ± se "
-                  "over packings) and the paper's: Wtop ratio, centre shift, beta and gamma "
-                  "changes (.png or .svg)")
+  cmd->add_option(
+         "--effects-plot", args.effects_plot_out,
+         "Plot the effect of cohesion within each packing against Bo, ours (mean and 95 % "
+         "interval over packings) and the paper's: Wtop ratio, centre shift, beta and gamma "
+         "changes (.png or .svg)")
       ->needs(paper);
   cmd->add_option("--gnuplot", args.gnuplot, "gnuplot executable")->capture_default_str();
   return cmd;

@@ -88,7 +88,8 @@ TEST(PackingTable, ColumnsAreMeanAndSdOverThePackingsThatRanEachKc)
   // the effect, mean ± se: beta changes by -0.26 on s1 and -0.36 on s2
   EXPECT_CONTAINS(md, "| 100 | ours | 2.85 ± 0.00 (2) | 1.368 ± 0.000 (2) | 1.368 ± 0.000 (2) | "
                       "-5.00 ± 0.00 (2) | -0.310 ± 0.050 (2) | +0.200 ± 0.000 (2) |");
-  EXPECT_CONTAINS(md, "uncertain by about 71 %");
+  EXPECT_CONTAINS(md, "95 % confidence interval of the mean over packings (Student's t): 12.71 se "
+                      "for 2 packings, 4.30 se for 3 packings.");
 }
 
 TEST(PackingTable, TheEffectIsPairedWithinEachPacking)
@@ -121,7 +122,8 @@ TEST(PackingTable, ThePapersBehaviourPassesItsClaims)
   for (const auto &c : claims) EXPECT_EQ(c.verdict, V::holds) << c.claim << ": " << c.evidence;
   const auto md = claims_markdown(claims);
   EXPECT_CONTAINS(md, "| above Bo = 1 the band is wider (kc = 100, Bo 2.85) | holds | Wtop (W at "
-                      "z/H = 0.6) over Wtop at Bo = 0: 1.370 ± 0.006 (se, 3 packings) (paper "
+                      "z/H = 0.6) over Wtop at Bo = 0: 1.370 ± 0.006 (95 % ± 0.025) (se, 3 "
+                      "packings) (paper "
                       "1.368 at Bo = 2.85) |");
   EXPECT_CONTAINS(md, "the paper's own change below Bo = 1 at most 1.7 % in Wtop and 0.026 in "
                       "beta");
@@ -129,14 +131,15 @@ TEST(PackingTable, ThePapersBehaviourPassesItsClaims)
 
 TEST(PackingTable, ANarrowerBandFailsAndAScatteredOneIsUnresolved)
 {
-  // cohesion narrows the band of every packing by 9 % below Bo = 1 and 7 % above: fails
+  // cohesion narrows the band of both packings by 9 % below Bo = 1 and 7 % above, within 0.1 %
+  // of each other (two packings need that to tell at 95 %): fails
   auto narrow = [](const std::string &name, double w) {
     auto v = packing(name, 1.0, 0.0, 0.93 * w);
     v.rows[1].W_top_m->value *= 0.91 * w;
     return v;
   };
   const auto fails = judge_claims_over_packings(
-      tabulate_packings({narrow("a", 0.99), narrow("b", 1.01)}), paper());
+      tabulate_packings({narrow("a", 0.999), narrow("b", 1.001)}), paper());
   EXPECT_EQ(verdict(fails, "below Bo = 1"), V::fails);
   EXPECT_EQ(verdict(fails, "above Bo = 1 the band is wider"), V::fails);
   EXPECT_EQ(verdict(fails, "above Bo = 2 the band at least 20 %"), V::fails);
@@ -150,6 +153,36 @@ TEST(PackingTable, ANarrowerBandFailsAndAScatteredOneIsUnresolved)
   const auto one = judge_claims_over_packings(tabulate_packings({packing("a", 1.0, 0.0)}), paper());
   EXPECT_EQ(verdict(one, "above Bo = 1 the band is wider"), V::not_tested);
   EXPECT_CONTAINS(claims_markdown(one), "one packing only");
+}
+
+TEST(PackingTable, TheIntervalIsStudentsT)
+{
+  // t_{0.975, n-1}: 12.706 for two, 4.303 for three, 3.182 for four; approaches 1.96
+  auto half = [](std::size_t n) {
+    return confidence_half_width(Scatter{n, 0.0, std::sqrt(static_cast<double>(n))});
+  };
+  EXPECT_NEAR(half(2), 12.706, 1e-3);
+  EXPECT_NEAR(half(3), 4.303, 1e-3);
+  EXPECT_NEAR(half(4), 3.182, 1e-3);
+  EXPECT_NEAR(half(1000), 1.962, 1e-3);
+  EXPECT_EQ(half(1), 0.0);
+  EXPECT_NEAR(confidence_half_width(Scatter{3, 0.0, std::sqrt(3.0)}, 0.68), 1.312, 1e-3);
+  EXPECT_THROW(confidence_half_width(Scatter{3, 0.0, 1.0}, 1.0), std::invalid_argument);
+}
+
+TEST(PackingTable, TwoPackingsFiveSeApartCannotTell)
+{
+  // the paper's ratio 1.30 and 1.40 on two packings: mean 1.35, se 0.05, 7 se above 1. Two se
+  // would call it wider; the 95 % interval of two packings (± 0.64) holds 1 and cannot tell. A
+  // third and fourth packing alike (1.35, 1.35) narrow it to ± 0.065: then it holds.
+  const auto two = judge_claims_over_packings(
+      tabulate_packings({packing("a", 1.0, 0.0, 1.30), packing("b", 1.0, 0.0, 1.40)}), paper());
+  EXPECT_EQ(verdict(two, "above Bo = 1 the band is wider"), V::unresolved);
+  const auto four = judge_claims_over_packings(
+      tabulate_packings({packing("a", 1.0, 0.0, 1.30), packing("b", 1.0, 0.0, 1.40),
+                         packing("c", 1.0, 0.0, 1.35), packing("d", 1.0, 0.0, 1.35)}),
+      paper());
+  EXPECT_EQ(verdict(four, "above Bo = 1 the band is wider"), V::holds);
 }
 
 TEST(PackingTable, BadInputIsNamed)

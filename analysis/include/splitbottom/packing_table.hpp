@@ -4,8 +4,9 @@
 // Each column per kc is the mean and sd over the packings that ran that kc, next to the paper's
 // row. The effect of cohesion is taken within each packing (a kc against the lowest kc of the
 // same packing), so that the packing-to-packing scatter of the absolute values drops out of it,
-// and every claim is judged on the mean effect against its standard error over the packings: a
-// single sweep's fit errors leave that scatter out (judge_claims, paper_table.hpp).
+// and every claim is judged on the 95 % confidence interval of the mean effect over the packings
+// (Student's t): a single sweep's fit errors leave that scatter out (judge_claims,
+// paper_table.hpp).
 
 #include "splitbottom/paper_table.hpp"
 #include "splitbottom/variant_comparison.hpp"
@@ -53,22 +54,28 @@ PackingTable tabulate_packings(const std::vector<VariantMeasures> &packings,
 // The standard error of a mean over packings, sd / sqrt(n).
 double standard_error(const Scatter &s);
 
+// The half-width of the `level` confidence interval of a mean over packings: Student's
+// t_{(1+level)/2, n-1} standard errors (12.7 for two packings, 4.30 for three, 3.18 for four at
+// 95 %), so that few packings do not pass for many; 0 for n < 2. Throws std::invalid_argument for
+// a level outside (0, 1).
+double confidence_half_width(const Scatter &s, double level = 0.95);
+
 // Markdown, two tables: Table I per kc (ours as mean ± sd with the number of packings, the paper's
 // row of the same kc below it), then the effect of cohesion per kc as mean ± se over packings, the
 // paper's own change between its rows below it.
 std::string packing_table_markdown(const PackingTable &t, const std::vector<PaperRow> &paper);
 
-// The paper's claims, each kc on its own line, judged at two standard errors over packings (a
-// claim needs at least two packings that ran both kc; with one it is not tested):
+// The paper's claims, each kc on its own line, judged on the 95 % confidence interval of the mean
+// over packings (confidence_half_width; a claim needs at least two packings that ran both kc;
+// with one it is not tested):
 //   A1 = A2 = 0.5 within 0.02 on every row (the means);
 //   below Bo = 1 the band does not depend on cohesion: holds when W at the top and beta stay
-//   within the paper's own change below Bo = 1 (tolerance) at two se, fails when they leave it;
+//   within the paper's own change below Bo = 1 (tolerance), fails when they leave it;
 //   above Bo = 1 the band is wider (the paper's ratio above 1), further inward (Rc at the top
-//   smaller), beta falls and gamma rises: holds when the effect has the paper's sign at two se,
-//   fails when the opposite one;
-//   above Bo = 2 the band at least 20 % wider than at Bo = 0 (the paper's ratio);
-//   <f> does not depend on kc (every row's mean <f>/<f>_Shaebani within 5 % of their mean);
-//   at Bo = 0 beta within 0.1 of the paper's, gamma within 0.05, Wtop within 10 %.
+//   smaller), beta falls and gamma rises: holds when the effect has the paper's sign over the
+//   interval, fails when the opposite one; above Bo = 2 the band at least 20 % wider than at Bo = 0
+//   (the paper's ratio); <f> does not depend on kc (every row's mean <f>/<f>_Shaebani within 5 % of
+//   their mean); at Bo = 0 beta within 0.1 of the paper's, gamma within 0.05, Wtop within 10 %.
 // Otherwise a claim is unresolved: its scatter cannot tell.
 std::vector<ClaimVerdict> judge_claims_over_packings(const PackingTable &t,
                                                      const std::vector<PaperRow> &paper);
