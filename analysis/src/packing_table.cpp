@@ -151,10 +151,10 @@ PackingTable tabulate_packings(const std::vector<VariantMeasures> &packings,
   for (const double kc : chosen) {
     PackingRow row;
     row.kc_N_per_m = kc;
-    Column bo, a1, a2, height, beta, gamma, wtop, w_top, rc_top, forces;
+    Column bo, a1, a2, height, beta, gamma, wtop, w_top, rc_top, forces, alpha, f0;
     CohesionEffect e;
     e.kc_N_per_m = kc;
-    Column e_bo, ratio, paper_ratio, shift, dbeta, dgamma;
+    Column e_bo, ratio, paper_ratio, shift, dbeta, dgamma, dalpha, df0;
     for (const auto &p : packings) {
       const SweepRow *r = row_of(p, kc);
       if (!r) continue;
@@ -173,6 +173,8 @@ PackingTable tabulate_packings(const std::vector<VariantMeasures> &packings,
       w_top.add(r->W_top_m);
       rc_top.add(r->Rc_top_m);
       if (r->force_layers > 0) forces.xs.push_back(r->force_ratio_to_shaebani);
+      alpha.add(r->tail_alpha);
+      f0.add(r->tail_f0);
       // the effect within this packing, against its own lowest kc
       const SweepRow *lo = row_of(p, t.kc_lo);
       if (kc == t.kc_lo || !lo) continue;
@@ -183,6 +185,9 @@ PackingTable tabulate_packings(const std::vector<VariantMeasures> &packings,
       shift.add(c.centre_shift_m);
       if (r->beta && lo->beta) dbeta.xs.push_back(r->beta->value - lo->beta->value);
       if (r->gamma && lo->gamma) dgamma.xs.push_back(r->gamma->value - lo->gamma->value);
+      if (r->tail_alpha && lo->tail_alpha)
+        dalpha.xs.push_back(r->tail_alpha->value - lo->tail_alpha->value);
+      if (r->tail_f0 && lo->tail_f0) df0.xs.push_back(r->tail_f0->value - lo->tail_f0->value);
     }
     row.Bo = bo.scatter();
     row.A1 = a1.scatter();
@@ -194,6 +199,8 @@ PackingTable tabulate_packings(const std::vector<VariantMeasures> &packings,
     row.W_top_m = w_top.scatter();
     row.Rc_top_m = rc_top.scatter();
     row.force_ratio_to_shaebani = forces.scatter();
+    row.tail_alpha = alpha.scatter();
+    row.tail_f0 = f0.scatter();
     t.rows.push_back(row);
     if (e_bo.xs.empty()) continue;
     e.Bo = e_bo.scatter();
@@ -202,6 +209,8 @@ PackingTable tabulate_packings(const std::vector<VariantMeasures> &packings,
     e.centre_shift_m = shift.scatter();
     e.beta_change = dbeta.scatter();
     e.gamma_change = dgamma.scatter();
+    e.tail_alpha_change = dalpha.scatter();
+    e.tail_f0_change = df0.scatter();
     t.effects.push_back(e);
   }
   return t;
@@ -215,20 +224,28 @@ std::string packing_table_markdown(const PackingTable &t, const std::vector<Pape
       "floor, z/H from the top of the glued bottom layer when the fits say so):\n\n",
       t.packings.size(), packing_list(t.packings));
   s += "| kc (N/m) | | Bo | A1 | A2 | H (mm) | beta | z/H range | Wtop (mm) | gamma | W at the top "
-       "(mm) | Rc at the top (mm) | <f>/<f>_Shaebani |\n|---|---|---|---|---|---|---|---|---|---|"
-       "---|---|---|\n";
+       "(mm) | Rc at the top (mm) | <f>/<f>_Shaebani | tail alpha | tail f0 |\n"
+       "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto &r : t.rows) {
     s += fmt::format(
-        "| {:g} | ours | {} | {} | {} | {} | {} | {:g}-{:g} | {} | {} | {} | {} | {} |\n",
+        "| {:g} | ours | {} | {} | {} | {} | {} | {:g}-{:g} | {} | {} | {} | {} | {} | {} | {} |\n",
         r.kc_N_per_m, sd_text(r.Bo, 1.0, "{:.2f}"), sd_text(r.A1), sd_text(r.A2),
         sd_text(r.H_m, 1e3, "{:.1f}"), sd_text(r.beta), r.zmin_over_H, r.zmax_over_H,
         sd_text(r.Wtop_m, 1e3, "{:.2f}"), sd_text(r.gamma), sd_text(r.W_top_m, 1e3, "{:.2f}"),
-        sd_text(r.Rc_top_m, 1e3, "{:.2f}"), sd_text(r.force_ratio_to_shaebani));
-    if (const auto *p = paper_row_of(paper, r.kc_N_per_m))
+        sd_text(r.Rc_top_m, 1e3, "{:.2f}"), sd_text(r.force_ratio_to_shaebani),
+        sd_text(r.tail_alpha, 1.0, "{:.2f}"), sd_text(r.tail_f0, 1.0, "{:.2f}"));
+    if (const auto *p = paper_row_of(paper, r.kc_N_per_m)) {
+      // the paper's tails are one statement for every Bo below 1 (its text), none above
+      const std::string tails =
+          p->Bo < 1.0
+              ? fmt::format("{:g} ± {:g} | {:g} ± {:g}", PaperTail::alpha,
+                            PaperTail::alpha_tolerance, PaperTail::f0, PaperTail::f0_tolerance)
+              : std::string(" | ");
       s += fmt::format(
-          "| | paper | {:g} | {:g} | {:g} | {:g} | {:g} | {:g}-{:g} | {:g} | {:g} | | | |\n", p->Bo,
-          p->A1.value, p->A2.value, 1e3 * p->H_m, p->beta, p->zmin_over_H, p->zmax_over_H,
-          1e3 * p->Wtop_m, p->gamma);
+          "| | paper | {:g} | {:g} | {:g} | {:g} | {:g} | {:g}-{:g} | {:g} | {:g} | | | | {} |\n",
+          p->Bo, p->A1.value, p->A2.value, 1e3 * p->H_m, p->beta, p->zmin_over_H, p->zmax_over_H,
+          1e3 * p->Wtop_m, p->gamma, tails);
+    }
   }
   if (t.effects.empty()) return s;
   s += fmt::format(
@@ -236,18 +253,21 @@ std::string packing_table_markdown(const PackingTable &t, const std::vector<Pape
       "mean ± se (packings); the paper's change between its rows below it:\n\n",
       t.kc_lo);
   s += "| kc (N/m) | | Bo | W at the top, ratio | the paper's ratio (Wtop over Wtop at Bo = 0) | "
-       "centre at the top, shift (mm) | beta change | gamma change |\n"
-       "|---|---|---|---|---|---|---|---|\n";
+       "centre at the top, shift (mm) | beta change | gamma change | tail alpha change | tail f0 "
+       "change |\n|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto &e : t.effects) {
-    s += fmt::format("| {:g} | ours | {} | {} | {} | {} | {} | {} |\n", e.kc_N_per_m,
-                     se_text(e.Bo, 1.0, "{:.2f}"), se_text(e.width_ratio),
-                     se_text(e.paper_width_ratio), se_text(e.centre_shift_m, 1e3, "{:+.2f}"),
-                     se_text(e.beta_change, 1.0, "{:+.3f}"),
-                     se_text(e.gamma_change, 1.0, "{:+.3f}"));
-    if (const auto pc = paper_change(paper, t.kc_lo, e.kc_N_per_m))
-      s += fmt::format("| | paper | {:g} | | {:.3f} | | {:+.3f} | {:+.3f} |\n",
-                       paper_row_of(paper, e.kc_N_per_m)->Bo, pc->width_ratio, pc->beta_change,
-                       pc->gamma_change);
+    s += fmt::format(
+        "| {:g} | ours | {} | {} | {} | {} | {} | {} | {} | {} |\n", e.kc_N_per_m,
+        se_text(e.Bo, 1.0, "{:.2f}"), se_text(e.width_ratio), se_text(e.paper_width_ratio),
+        se_text(e.centre_shift_m, 1e3, "{:+.2f}"), se_text(e.beta_change, 1.0, "{:+.3f}"),
+        se_text(e.gamma_change, 1.0, "{:+.3f}"), se_text(e.tail_alpha_change, 1.0, "{:+.3f}"),
+        se_text(e.tail_f0_change, 1.0, "{:+.3f}"));
+    if (const auto pc = paper_change(paper, t.kc_lo, e.kc_N_per_m)) {
+      const double bo = paper_row_of(paper, e.kc_N_per_m)->Bo;
+      s += fmt::format("| | paper | {:g} | | {:.3f} | | {:+.3f} | {:+.3f} | {} |\n", bo,
+                       pc->width_ratio, pc->beta_change, pc->gamma_change,
+                       bo > 1.0 ? "falls | falls" : "0 | 0");
+    }
   }
   // the interval's width per number of packings, so that a reader sees why few packings cannot tell
   std::set<std::size_t> ns;
@@ -393,6 +413,40 @@ std::vector<ClaimVerdict> judge_claims_over_packings(const PackingTable &t,
       }
       out.push_back(c);
     }
+  }
+
+  // the force tails: the paper's values below Bo = 1, falling above
+  for (const auto &r : t.rows) {
+    if (r.Bo.mean >= 1.0) continue;
+    ClaimVerdict c{fmt::format("below Bo = 1 the force tail has alpha = {:g} ± {:g} and f0 = "
+                               "{:g} ± {:g} (kc = {:g}, Bo {:.2f})",
+                               PaperTail::alpha, PaperTail::alpha_tolerance, PaperTail::f0,
+                               PaperTail::f0_tolerance, r.kc_N_per_m, r.Bo.mean),
+                   V::not_tested, ""};
+    if (!too_few(r.tail_alpha, c) && !too_few(r.tail_f0, c)) {
+      const int a = inside_of(r.tail_alpha, PaperTail::alpha, PaperTail::alpha_tolerance);
+      const int f = inside_of(r.tail_f0, PaperTail::f0, PaperTail::f0_tolerance);
+      c.verdict = (a < 0 || f < 0) ? V::fails : (a > 0 && f > 0) ? V::holds : V::unresolved;
+      c.evidence = fmt::format("alpha {:.3f} {}, f0 {:.3f} {} (se, {} packings)", r.tail_alpha.mean,
+                               pm(r.tail_alpha), r.tail_f0.mean, pm(r.tail_f0), r.tail_alpha.n);
+    }
+    out.push_back(c);
+  }
+  for (const auto &e : t.effects) {
+    if (e.Bo.mean <= 1.0) continue;
+    ClaimVerdict c{fmt::format("above Bo = 1 the force tail's alpha and f0 fall ({})", kc_label(e)),
+                   V::not_tested, ""};
+    if (!too_few(e.tail_alpha_change, c) && !too_few(e.tail_f0_change, c)) {
+      const V a = signed_verdict(e.tail_alpha_change, 0.0, -1);
+      const V f = signed_verdict(e.tail_f0_change, 0.0, -1);
+      c.verdict = (a == V::fails || f == V::fails)   ? V::fails
+                  : (a == V::holds && f == V::holds) ? V::holds
+                                                     : V::unresolved;
+      c.evidence = fmt::format("alpha {:+.3f} {}, f0 {:+.3f} {} (se, {} packings)",
+                               e.tail_alpha_change.mean, pm(e.tail_alpha_change),
+                               e.tail_f0_change.mean, pm(e.tail_f0_change), e.tail_alpha_change.n);
+    }
+    out.push_back(c);
   }
 
   {

@@ -35,6 +35,9 @@ SweepRow row(double kc, double bo, double beta, double gamma, double W_top, doub
   r.Wtop_m = Measured{Wtop, 1e-5};
   r.force_layers = 4;
   r.force_ratio_to_shaebani = 0.976;
+  // the paper's tails below Bo = 1 (alpha 1.6, f0 1.4), both lower above it
+  r.tail_alpha = Measured{bo < 1.0 ? 1.6 : 1.3, 0.01};
+  r.tail_f0 = Measured{bo < 1.0 ? 1.4 : 1.2, 0.01};
   return r;
 }
 
@@ -183,6 +186,30 @@ TEST(PackingTable, TwoPackingsFiveSeApartCannotTell)
                          packing("c", 1.0, 0.0, 1.35), packing("d", 1.0, 0.0, 1.35)}),
       paper());
   EXPECT_EQ(verdict(four, "above Bo = 1 the band is wider"), V::holds);
+}
+
+TEST(PackingTable, TailsOfOursFailThePapers)
+{
+  // as the full-size runs: alpha 1.37 below Bo = 1, f0 rising with cohesion (1.34 -> 2.0)
+  auto ours = [](const std::string &name, double scatter) {
+    auto v = packing(name, 1.0, 0.0);
+    for (auto &r : v.rows) {
+      r.tail_alpha = Measured{1.37 + scatter, 0.01};
+      r.tail_f0 = Measured{(r.kc_N_per_m < 50 ? 1.34 : 2.0) + scatter, 0.01};
+    }
+    return v;
+  };
+  const auto t = tabulate_packings({ours("a", -0.01), ours("b", 0.0), ours("c", 0.01)});
+  EXPECT_NEAR(t.rows[0].tail_alpha.mean, 1.37, 1e-12);
+  EXPECT_NEAR(t.effects.back().tail_f0_change.mean, 0.66, 1e-12);
+  const auto claims = judge_claims_over_packings(t, paper());
+  EXPECT_EQ(verdict(claims, "below Bo = 1 the force tail"), V::fails); // alpha 0.23 below 1.6
+  EXPECT_EQ(verdict(claims, "above Bo = 1 the force tail's alpha and f0 fall"), V::fails);
+  const auto md = packing_table_markdown(t, paper());
+  EXPECT_CONTAINS(md, "| 1.37 ± 0.01 (3) | 1.34 ± 0.01 (3) |\n| | paper | 0 |");
+  EXPECT_CONTAINS(md, "| 1.6 ± 0.1 | 1.4 ± 0.1 |");
+  EXPECT_CONTAINS(md, "| +0.000 ± 0.000 (3) | +0.660 ± 0.000 (3) |\n| | paper | 2.85 |");
+  EXPECT_CONTAINS(md, "| falls | falls |");
 }
 
 TEST(PackingTable, BadInputIsNamed)

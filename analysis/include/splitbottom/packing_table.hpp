@@ -26,6 +26,7 @@ struct PackingRow {
   Scatter Wtop_m;
   Scatter W_top_m, Rc_top_m; // the erf fit at the top fitted height [m]
   Scatter force_ratio_to_shaebani;
+  Scatter tail_alpha, tail_f0; // the force tail's stretched exponential (layers above the lowest)
   double zmin_over_H = 0.0, zmax_over_H = 0.0; // the laws' range (the first packing's)
 };
 
@@ -37,6 +38,7 @@ struct CohesionEffect {
   Scatter paper_width_ratio; // the paper's: its Wtop (paper_wtop) over Ries' at the lowest kc
   Scatter centre_shift_m;    // Rc at the top, minus the lowest kc's [m]
   Scatter beta_change, gamma_change;
+  Scatter tail_alpha_change, tail_f0_change;
 };
 
 struct PackingTable {
@@ -69,13 +71,17 @@ std::string packing_table_markdown(const PackingTable &t, const std::vector<Pape
 // over packings (confidence_half_width; a claim needs at least two packings that ran both kc;
 // with one it is not tested):
 //   A1 = A2 = 0.5 within 0.02 on every row (the means);
+//   at Bo = 0 beta within 0.1 of the paper's, gamma within 0.05, Wtop within 10 %;
 //   below Bo = 1 the band does not depend on cohesion: holds when W at the top and beta stay
 //   within the paper's own change below Bo = 1 (tolerance), fails when they leave it;
 //   above Bo = 1 the band is wider (the paper's ratio above 1), further inward (Rc at the top
 //   smaller), beta falls and gamma rises: holds when the effect has the paper's sign over the
-//   interval, fails when the opposite one; above Bo = 2 the band at least 20 % wider than at Bo = 0
-//   (the paper's ratio); <f> does not depend on kc (every row's mean <f>/<f>_Shaebani within 5 % of
-//   their mean); at Bo = 0 beta within 0.1 of the paper's, gamma within 0.05, Wtop within 10 %.
+//   whole interval, fails when it has the opposite one;
+//   above Bo = 2 the band at least 20 % wider than at Bo = 0 (the paper's ratio);
+//   below Bo = 1 the force tail has the paper's alpha and f0 (PaperTail, within its ± 0.1), on
+//   the mean over packings of each kc below Bo = 1; above Bo = 1 alpha and f0 fall (within
+//   each packing, against the lowest kc);
+//   <f> does not depend on kc (every row's mean <f>/<f>_Shaebani within 5 % of their mean).
 // Otherwise a claim is unresolved: its scatter cannot tell.
 std::vector<ClaimVerdict> judge_claims_over_packings(const PackingTable &t,
                                                      const std::vector<PaperRow> &paper);

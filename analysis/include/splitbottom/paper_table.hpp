@@ -25,6 +25,14 @@ struct PaperRow {
   double gamma = 0.0;
 };
 
+// The paper's force tails, P(f/<f>) ~ exp(-(f/<f> / f0)^alpha), from its text (Sec. IV, Fig. 9):
+// below Bo = 1 alpha = 1.6 ± 0.1 and f0 = 1.4 ± 0.1; above Bo = 1 both fall as cohesion grows.
+// Not in Table I, so not in its CSV.
+struct PaperTail {
+  static constexpr double alpha = 1.6, alpha_tolerance = 0.1;
+  static constexpr double f0 = 1.4, f0_tolerance = 0.1;
+};
+
 // CSV with the header kc_N_per_m,Bo,A1,A1_err,A2,A2_err,H_m,beta,zmin_over_H,zmax_over_H,
 // Wtop_m,gamma (lines starting with # are comments). Throws std::runtime_error naming the source
 // and line for a missing column or a value that is not a number.
