@@ -151,10 +151,10 @@ PackingTable tabulate_packings(const std::vector<VariantMeasures> &packings,
   for (const double kc : chosen) {
     PackingRow row;
     row.kc_N_per_m = kc;
-    Column bo, a1, a2, height, beta, gamma, wtop, w_top, rc_top, forces, alpha, f0;
+    Column bo, a1, a2, height, beta, gamma, wtop, w_top, rc_top, forces, alpha, f0, f0r;
     CohesionEffect e;
     e.kc_N_per_m = kc;
-    Column e_bo, ratio, paper_ratio, shift, dbeta, dgamma, dalpha, df0;
+    Column e_bo, ratio, paper_ratio, shift, dbeta, dgamma, dalpha, df0, df0r;
     for (const auto &p : packings) {
       const SweepRow *r = row_of(p, kc);
       if (!r) continue;
@@ -175,6 +175,7 @@ PackingTable tabulate_packings(const std::vector<VariantMeasures> &packings,
       if (r->force_layers > 0) forces.xs.push_back(r->force_ratio_to_shaebani);
       alpha.add(r->tail_alpha);
       f0.add(r->tail_f0);
+      f0r.add(r->tail_f0_repulsive);
       // the effect within this packing, against its own lowest kc
       const SweepRow *lo = row_of(p, t.kc_lo);
       if (kc == t.kc_lo || !lo) continue;
@@ -188,6 +189,8 @@ PackingTable tabulate_packings(const std::vector<VariantMeasures> &packings,
       if (r->tail_alpha && lo->tail_alpha)
         dalpha.xs.push_back(r->tail_alpha->value - lo->tail_alpha->value);
       if (r->tail_f0 && lo->tail_f0) df0.xs.push_back(r->tail_f0->value - lo->tail_f0->value);
+      if (r->tail_f0_repulsive && lo->tail_f0_repulsive)
+        df0r.xs.push_back(r->tail_f0_repulsive->value - lo->tail_f0_repulsive->value);
     }
     row.Bo = bo.scatter();
     row.A1 = a1.scatter();
@@ -201,6 +204,7 @@ PackingTable tabulate_packings(const std::vector<VariantMeasures> &packings,
     row.force_ratio_to_shaebani = forces.scatter();
     row.tail_alpha = alpha.scatter();
     row.tail_f0 = f0.scatter();
+    row.tail_f0_repulsive = f0r.scatter();
     t.rows.push_back(row);
     if (e_bo.xs.empty()) continue;
     e.Bo = e_bo.scatter();
@@ -211,6 +215,7 @@ PackingTable tabulate_packings(const std::vector<VariantMeasures> &packings,
     e.gamma_change = dgamma.scatter();
     e.tail_alpha_change = dalpha.scatter();
     e.tail_f0_change = df0.scatter();
+    e.tail_f0_repulsive_change = df0r.scatter();
     t.effects.push_back(e);
   }
   return t;
@@ -224,16 +229,18 @@ std::string packing_table_markdown(const PackingTable &t, const std::vector<Pape
       "floor, z/H from the top of the glued bottom layer when the fits say so):\n\n",
       t.packings.size(), packing_list(t.packings));
   s += "| kc (N/m) | | Bo | A1 | A2 | H (mm) | beta | z/H range | Wtop (mm) | gamma | W at the top "
-       "(mm) | Rc at the top (mm) | <f>/<f>_Shaebani | tail alpha | tail f0 |\n"
-       "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+       "(mm) | Rc at the top (mm) | <f>/<f>_Shaebani | tail alpha | tail f0 | tail f0 (f/<f+>) |\n"
+       "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto &r : t.rows) {
-    s += fmt::format(
-        "| {:g} | ours | {} | {} | {} | {} | {} | {:g}-{:g} | {} | {} | {} | {} | {} | {} | {} |\n",
-        r.kc_N_per_m, sd_text(r.Bo, 1.0, "{:.2f}"), sd_text(r.A1), sd_text(r.A2),
-        sd_text(r.H_m, 1e3, "{:.1f}"), sd_text(r.beta), r.zmin_over_H, r.zmax_over_H,
-        sd_text(r.Wtop_m, 1e3, "{:.2f}"), sd_text(r.gamma), sd_text(r.W_top_m, 1e3, "{:.2f}"),
-        sd_text(r.Rc_top_m, 1e3, "{:.2f}"), sd_text(r.force_ratio_to_shaebani),
-        sd_text(r.tail_alpha, 1.0, "{:.2f}"), sd_text(r.tail_f0, 1.0, "{:.2f}"));
+    s +=
+        fmt::format("| {:g} | ours | {} | {} | {} | {} | {} | {:g}-{:g} | {} | {} | {} | {} | "
+                    "{} | {} | {} | {} |\n",
+                    r.kc_N_per_m, sd_text(r.Bo, 1.0, "{:.2f}"), sd_text(r.A1), sd_text(r.A2),
+                    sd_text(r.H_m, 1e3, "{:.1f}"), sd_text(r.beta), r.zmin_over_H, r.zmax_over_H,
+                    sd_text(r.Wtop_m, 1e3, "{:.2f}"), sd_text(r.gamma),
+                    sd_text(r.W_top_m, 1e3, "{:.2f}"), sd_text(r.Rc_top_m, 1e3, "{:.2f}"),
+                    sd_text(r.force_ratio_to_shaebani), sd_text(r.tail_alpha, 1.0, "{:.2f}"),
+                    sd_text(r.tail_f0, 1.0, "{:.2f}"), sd_text(r.tail_f0_repulsive, 1.0, "{:.2f}"));
     if (const auto *p = paper_row_of(paper, r.kc_N_per_m)) {
       // the paper's tails are one statement for every Bo below 1 (its text), none above
       const std::string tails =
@@ -242,7 +249,7 @@ std::string packing_table_markdown(const PackingTable &t, const std::vector<Pape
                             PaperTail::alpha_tolerance, PaperTail::f0, PaperTail::f0_tolerance)
               : std::string(" | ");
       s += fmt::format(
-          "| | paper | {:g} | {:g} | {:g} | {:g} | {:g} | {:g}-{:g} | {:g} | {:g} | | | | {} |\n",
+          "| | paper | {:g} | {:g} | {:g} | {:g} | {:g} | {:g}-{:g} | {:g} | {:g} | | | | {} | |\n",
           p->Bo, p->A1.value, p->A2.value, 1e3 * p->H_m, p->beta, p->zmin_over_H, p->zmax_over_H,
           1e3 * p->Wtop_m, p->gamma, tails);
     }
@@ -254,19 +261,20 @@ std::string packing_table_markdown(const PackingTable &t, const std::vector<Pape
       t.kc_lo);
   s += "| kc (N/m) | | Bo | W at the top, ratio | the paper's ratio (Wtop over Wtop at Bo = 0) | "
        "centre at the top, shift (mm) | beta change | gamma change | tail alpha change | tail f0 "
-       "change |\n|---|---|---|---|---|---|---|---|---|---|\n";
+       "change | tail f0 (f/<f+>) change |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto &e : t.effects) {
     s += fmt::format(
-        "| {:g} | ours | {} | {} | {} | {} | {} | {} | {} | {} |\n", e.kc_N_per_m,
+        "| {:g} | ours | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", e.kc_N_per_m,
         se_text(e.Bo, 1.0, "{:.2f}"), se_text(e.width_ratio), se_text(e.paper_width_ratio),
         se_text(e.centre_shift_m, 1e3, "{:+.2f}"), se_text(e.beta_change, 1.0, "{:+.3f}"),
         se_text(e.gamma_change, 1.0, "{:+.3f}"), se_text(e.tail_alpha_change, 1.0, "{:+.3f}"),
-        se_text(e.tail_f0_change, 1.0, "{:+.3f}"));
+        se_text(e.tail_f0_change, 1.0, "{:+.3f}"),
+        se_text(e.tail_f0_repulsive_change, 1.0, "{:+.3f}"));
     if (const auto pc = paper_change(paper, t.kc_lo, e.kc_N_per_m)) {
       const double bo = paper_row_of(paper, e.kc_N_per_m)->Bo;
       s += fmt::format("| | paper | {:g} | | {:.3f} | | {:+.3f} | {:+.3f} | {} |\n", bo,
                        pc->width_ratio, pc->beta_change, pc->gamma_change,
-                       bo > 1.0 ? "falls | falls" : "0 | 0");
+                       bo > 1.0 ? "falls | falls | falls" : "0 | 0 | 0");
     }
   }
   // the interval's width per number of packings, so that a reader sees why few packings cannot tell
@@ -432,21 +440,27 @@ std::vector<ClaimVerdict> judge_claims_over_packings(const PackingTable &t,
     }
     out.push_back(c);
   }
-  for (const auto &e : t.effects) {
-    if (e.Bo.mean <= 1.0) continue;
-    ClaimVerdict c{fmt::format("above Bo = 1 the force tail's alpha and f0 fall ({})", kc_label(e)),
+  // f0 both ways: the paper does not say whether its <f> takes the attractive forces in
+  auto tails_fall = [&](const CohesionEffect &e, const Scatter &f0_change, const char *unit) {
+    ClaimVerdict c{fmt::format("above Bo = 1 the force tail's alpha and f0 fall, f* = {} ({})",
+                               unit, kc_label(e)),
                    V::not_tested, ""};
-    if (!too_few(e.tail_alpha_change, c) && !too_few(e.tail_f0_change, c)) {
+    if (!too_few(e.tail_alpha_change, c) && !too_few(f0_change, c)) {
       const V a = signed_verdict(e.tail_alpha_change, 0.0, -1);
-      const V f = signed_verdict(e.tail_f0_change, 0.0, -1);
+      const V f = signed_verdict(f0_change, 0.0, -1);
       c.verdict = (a == V::fails || f == V::fails)   ? V::fails
                   : (a == V::holds && f == V::holds) ? V::holds
                                                      : V::unresolved;
       c.evidence = fmt::format("alpha {:+.3f} {}, f0 {:+.3f} {} (se, {} packings)",
-                               e.tail_alpha_change.mean, pm(e.tail_alpha_change),
-                               e.tail_f0_change.mean, pm(e.tail_f0_change), e.tail_alpha_change.n);
+                               e.tail_alpha_change.mean, pm(e.tail_alpha_change), f0_change.mean,
+                               pm(f0_change), e.tail_alpha_change.n);
     }
     out.push_back(c);
+  };
+  for (const auto &e : t.effects) {
+    if (e.Bo.mean <= 1.0) continue;
+    tails_fall(e, e.tail_f0_change, "f/<f>");
+    tails_fall(e, e.tail_f0_repulsive_change, "f/<f+>");
   }
 
   {

@@ -105,7 +105,7 @@ void read_forces(const fs::path &file, SweepRow &row)
   if (!layers.is_array())
     throw std::runtime_error(fmt::format("{}: not a list of layers", file.string()));
   double contacts = 0.0, ratio = 0.0, attractive = 0.0;
-  WeightedMean alpha, f0;
+  WeightedMean alpha, f0, f0_repulsive;
   for (std::size_t i = 0; i < layers.size(); ++i) {
     const auto &l = layers[i];
     if (status_of(l, file, "a layer") != "ok") continue;
@@ -153,7 +153,15 @@ void read_forces(const fs::path &file, SweepRow &row)
     ++row.force_layers;
     if (l.contains("tail")) {
       if (const auto a = parameter(l["tail"], "alpha", file)) alpha.add(*a);
-      if (const auto f = parameter(l["tail"], "f0", file)) f0.add(*f);
+      if (const auto f = parameter(l["tail"], "f0", file)) {
+        f0.add(*f);
+        // P(x) ~ exp(-(x/f0)^alpha) with x = f/<f> is, with x' = f/<f+>, the same law of f0
+        // <f>/<f+>
+        if (fl.mean_positive_force_N > 0.0) {
+          const double r = fl.mean_force_N / fl.mean_positive_force_N;
+          f0_repulsive.add(Measured{f->value * r, f->error * r});
+        }
+      }
     }
   }
   if (contacts > 0.0) {
@@ -162,6 +170,7 @@ void read_forces(const fs::path &file, SweepRow &row)
   }
   row.tail_alpha = alpha.result();
   row.tail_f0 = f0.result();
+  row.tail_f0_repulsive = f0_repulsive.result();
 }
 
 // linear in z/H between the two rows around it; errors of the rows as independent

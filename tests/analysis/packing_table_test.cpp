@@ -38,6 +38,7 @@ SweepRow row(double kc, double bo, double beta, double gamma, double W_top, doub
   // the paper's tails below Bo = 1 (alpha 1.6, f0 1.4), both lower above it
   r.tail_alpha = Measured{bo < 1.0 ? 1.6 : 1.3, 0.01};
   r.tail_f0 = Measured{bo < 1.0 ? 1.4 : 1.2, 0.01};
+  r.tail_f0_repulsive = Measured{bo < 1.0 ? 1.38 : 1.1, 0.01};
   return r;
 }
 
@@ -196,6 +197,8 @@ TEST(PackingTable, TailsOfOursFailThePapers)
     for (auto &r : v.rows) {
       r.tail_alpha = Measured{1.37 + scatter, 0.01};
       r.tail_f0 = Measured{(r.kc_N_per_m < 50 ? 1.34 : 2.0) + scatter, 0.01};
+      // over the mean repulsive force f0 falls a little instead
+      r.tail_f0_repulsive = Measured{(r.kc_N_per_m < 50 ? 1.32 : 1.2) + scatter, 0.01};
     }
     return v;
   };
@@ -204,12 +207,17 @@ TEST(PackingTable, TailsOfOursFailThePapers)
   EXPECT_NEAR(t.effects.back().tail_f0_change.mean, 0.66, 1e-12);
   const auto claims = judge_claims_over_packings(t, paper());
   EXPECT_EQ(verdict(claims, "below Bo = 1 the force tail"), V::fails); // alpha 0.23 below 1.6
-  EXPECT_EQ(verdict(claims, "above Bo = 1 the force tail's alpha and f0 fall"), V::fails);
+  EXPECT_EQ(verdict(claims, "above Bo = 1 the force tail's alpha and f0 fall, f* = f/<f>"),
+            V::fails);
+  // alpha does not fall here (1.37 throughout): unresolved, not holding, over <f+>
+  EXPECT_EQ(verdict(claims, "above Bo = 1 the force tail's alpha and f0 fall, f* = f/<f+>"),
+            V::unresolved);
   const auto md = packing_table_markdown(t, paper());
-  EXPECT_CONTAINS(md, "| 1.37 ± 0.01 (3) | 1.34 ± 0.01 (3) |\n| | paper | 0 |");
+  EXPECT_CONTAINS(md, "| 1.37 ± 0.01 (3) | 1.34 ± 0.01 (3) | 1.32 ± 0.01 (3) |\n| | paper | 0 |");
   EXPECT_CONTAINS(md, "| 1.6 ± 0.1 | 1.4 ± 0.1 |");
-  EXPECT_CONTAINS(md, "| +0.000 ± 0.000 (3) | +0.660 ± 0.000 (3) |\n| | paper | 2.85 |");
-  EXPECT_CONTAINS(md, "| falls | falls |");
+  EXPECT_CONTAINS(md, "| +0.000 ± 0.000 (3) | +0.660 ± 0.000 (3) | -0.120 ± 0.000 (3) |\n| | "
+                      "paper | 2.85 |");
+  EXPECT_CONTAINS(md, "| falls | falls | falls |");
 }
 
 TEST(PackingTable, BadInputIsNamed)

@@ -27,6 +27,7 @@ struct PackingRow {
   Scatter W_top_m, Rc_top_m; // the erf fit at the top fitted height [m]
   Scatter force_ratio_to_shaebani;
   Scatter tail_alpha, tail_f0; // the force tail's stretched exponential (layers above the lowest)
+  Scatter tail_f0_repulsive;   // f0 with f* = f / <f+>, the mean repulsive force
   double zmin_over_H = 0.0, zmax_over_H = 0.0; // the laws' range (the first packing's)
 };
 
@@ -38,7 +39,7 @@ struct CohesionEffect {
   Scatter paper_width_ratio; // the paper's: its Wtop (paper_wtop) over Ries' at the lowest kc
   Scatter centre_shift_m;    // Rc at the top, minus the lowest kc's [m]
   Scatter beta_change, gamma_change;
-  Scatter tail_alpha_change, tail_f0_change;
+  Scatter tail_alpha_change, tail_f0_change, tail_f0_repulsive_change;
 };
 
 struct PackingTable {
@@ -80,7 +81,8 @@ std::string packing_table_markdown(const PackingTable &t, const std::vector<Pape
 //   above Bo = 2 the band at least 20 % wider than at Bo = 0 (the paper's ratio);
 //   below Bo = 1 the force tail has the paper's alpha and f0 (PaperTail, within its ± 0.1), on
 //   the mean over packings of each kc below Bo = 1; above Bo = 1 alpha and f0 fall (within
-//   each packing, against the lowest kc);
+//   each packing, against the lowest kc), with f* = f/<f> and again with f* = f/<f+> (the
+//   paper does not say which mean it divides by);
 //   <f> does not depend on kc (every row's mean <f>/<f>_Shaebani within 5 % of their mean).
 // Otherwise a claim is unresolved: its scatter cannot tell.
 std::vector<ClaimVerdict> judge_claims_over_packings(const PackingTable &t,

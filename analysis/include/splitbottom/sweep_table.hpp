@@ -85,6 +85,9 @@ struct SweepRow {
   double force_ratio_to_shaebani = 0.0;
   double attractive_fraction = 0.0;
   std::optional<Measured> tail_alpha, tail_f0;
+  // f0 in units of the mean repulsive force instead of the mean force (f0 <f> / <f+>, the same
+  // fitted law): the attractive contacts of cohesion lower <f> against <f+>
+  std::optional<Measured> tail_f0_repulsive;
   std::vector<ForceLayer> layers; // every ok layer of forces.json, the lowest included
   // the local Bond numbers of bond.json, averaged over its layers that are ok (0 if none)
   double mean_simulation_local_bond = 0.0, mean_analytical_local_bond = 0.0;
