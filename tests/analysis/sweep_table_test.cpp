@@ -189,6 +189,31 @@ TEST_F(SweepFolder, ForceSummarySkipsTheLowestLayer)
   EXPECT_EQ(row.layers[2].directions[0].n_contacts, 0u); // no directions in these layers
 }
 
+TEST_F(SweepFolder, TailF0InUnitsOfTheMeanRepulsiveForce)
+{
+  write_ok_run();
+  auto layer = [](double f, const std::string &positive, double f0, double f0_err) {
+    return "{\"status\": \"ok\", \"n_contacts\": 100, \"mean_force_N\": " + std::to_string(f) +
+           ", \"shaebani_mean_force_N\": 1.0, \"fraction_attractive\": 0.2" + positive +
+           ", \"tail\": {\"status\": \"ok\", \"parameters\": {\"alpha\": {\"value\": 1.5, "
+           "\"error\": 0.1}, \"f0\": {\"value\": " +
+           std::to_string(f0) + ", \"error\": " + std::to_string(f0_err) + "}}}}";
+  };
+  // lowest layer left out; <f>/<f+> = 0.5 and 0.8; a layer without <f+> (older forces.json) has
+  // an f0 over <f> but none over <f+>
+  write("forces.json", "[" + layer(1.0, ", \"mean_positive_force_N\": 9.0", 5.0, 0.1) + "," +
+                           layer(1.0, ", \"mean_positive_force_N\": 2.0", 2.0, 0.2) + "," +
+                           layer(0.8, ", \"mean_positive_force_N\": 1.0", 1.5, 0.1) + "," +
+                           layer(1.0, "", 1.0, 0.1) + "]");
+  const auto row = read_sweep_row(dir_);
+  ASSERT_TRUE(row.tail_f0 && row.tail_f0_repulsive);
+  EXPECT_NEAR(row.tail_f0->value, (25 * 2.0 + 100 * 1.5 + 100 * 1.0) / 225.0, 1e-12);
+  // 2.0 * 0.5 = 1.0 +- 0.1 and 1.5 * 0.8 = 1.2 +- 0.08, inverse-variance weighted
+  const double w1 = 1.0 / (0.1 * 0.1), w2 = 1.0 / (0.08 * 0.08);
+  EXPECT_NEAR(row.tail_f0_repulsive->value, (w1 * 1.0 + w2 * 1.2) / (w1 + w2), 1e-12);
+  EXPECT_NEAR(row.tail_f0_repulsive->error, 1.0 / std::sqrt(w1 + w2), 1e-12);
+}
+
 TEST_F(SweepFolder, ReadsTheEigenDirections)
 {
   write_ok_run();
