@@ -350,6 +350,53 @@ std::vector<ClaimVerdict> judge_claims(const std::vector<SweepRow> &ours,
       if (r->force_layers > 0) ratios.push_back(r->force_ratio_to_shaebani);
     out.push_back(mean_force_claim(ratios, "rows"));
   }
+
+  // the force tails of the paper's text: its values below Bo = 1, both falling above
+  {
+    ClaimVerdict c{fmt::format("below Bo = 1 the force tail has alpha = {:g} ± {:g} and f0 = "
+                               "{:g} ± {:g}",
+                               PaperTail::alpha, PaperTail::alpha_tolerance, PaperTail::f0,
+                               PaperTail::f0_tolerance),
+                   V::not_tested, "no row below Bo = 1 with a tail fit"};
+    // outside the paper's tolerance by more than two fit errors
+    auto off = [](const Measured &m, double target, double tol) {
+      return std::abs(m.value - target) - 2.0 * m.error > tol;
+    };
+    std::string rows_text;
+    bool any_off = false;
+    for (const auto *r : rows) {
+      if (bo(r) >= 1.0 || !r->tail_alpha || !r->tail_f0) continue;
+      any_off = any_off || off(*r->tail_alpha, PaperTail::alpha, PaperTail::alpha_tolerance) ||
+                off(*r->tail_f0, PaperTail::f0, PaperTail::f0_tolerance);
+      rows_text += fmt::format("{}Bo {:.2f}: alpha {:.3f} ± {:.3f}, f0 {:.3f} ± {:.3f}",
+                               rows_text.empty() ? "" : "; ", bo(r), r->tail_alpha->value,
+                               r->tail_alpha->error, r->tail_f0->value, r->tail_f0->error);
+    }
+    if (!rows_text.empty()) {
+      c.verdict = any_off ? V::fails : V::holds;
+      c.evidence = rows_text + " (fit errors)";
+    }
+    out.push_back(c);
+  }
+  // f0 both ways: the paper does not say whether its <f> takes the attractive forces in
+  auto tails_fall = [&](const std::optional<Measured> SweepRow::*f0, const char *unit) {
+    ClaimVerdict c{fmt::format("above Bo = 1 the force tail's alpha and f0 fall, f* = {}", unit),
+                   V::not_tested, ""};
+    if (need_ends(c) && top->tail_alpha && zero->tail_alpha && top->*f0 && zero->*f0) {
+      const double da = top->tail_alpha->value - zero->tail_alpha->value;
+      const double ea = std::hypot(top->tail_alpha->error, zero->tail_alpha->error);
+      const double df = (top->*f0)->value - (zero->*f0)->value;
+      const double ef = std::hypot((top->*f0)->error, (zero->*f0)->error);
+      c.verdict = da + 2.0 * ea < 0.0 && df + 2.0 * ef < 0.0 ? V::holds : V::fails;
+      c.evidence = fmt::format("from Bo = 0 to {:.2f}: alpha {:+.3f} ± {:.3f}, f0 {:+.3f} ± {:.3f}",
+                               bo(top), da, ea, df, ef);
+    } else if (zero && top) {
+      c.evidence = "no tail fit at Bo = 0 or at the highest Bo";
+    }
+    out.push_back(c);
+  };
+  tails_fall(&SweepRow::tail_f0, "f/<f>");
+  tails_fall(&SweepRow::tail_f0_repulsive, "f/<f+>");
   return out;
 }
 

@@ -52,3 +52,9 @@ gtest_discover_tests(sbtool_cli_tests)
 add_test(NAME table1_regenerates
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/table1-regenerates.sh ${CMAKE_CURRENT_BINARY_DIR}/table1_work)
 set_tests_properties(table1_regenerates PROPERTIES ENVIRONMENT "SBTOOL=$<TARGET_FILE:sbtool>")
+
+# Every committed sweep's Table I side by side regenerates from its analyses (bench/side-by-side.sh).
+add_test(NAME side_by_side_regenerates
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/side-by-side-regenerates.sh
+          ${CMAKE_CURRENT_BINARY_DIR}/side_by_side_work)
+set_tests_properties(side_by_side_regenerates PROPERTIES ENVIRONMENT "SBTOOL=$<TARGET_FILE:sbtool>")

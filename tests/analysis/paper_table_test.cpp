@@ -32,6 +32,10 @@ SweepRow row(double kc, double bo, double beta, double gamma, double W_top, doub
   r.Wtop_m = Measured{Wtop, 1e-4};
   r.force_layers = 4;
   r.force_ratio_to_shaebani = force_ratio;
+  // the paper's tails below Bo = 1 (alpha 1.6, f0 1.4), both lower above it
+  r.tail_alpha = Measured{bo < 1.0 ? 1.6 : 1.4, 0.02};
+  r.tail_f0 = Measured{bo < 1.0 ? 1.4 : 1.2, 0.02};
+  r.tail_f0_repulsive = Measured{bo < 1.0 ? 1.38 : 1.1, 0.02};
   return r;
 }
 
@@ -109,11 +113,42 @@ TEST(PaperTable, ANarrowerOutwardBandFailsThem)
   EXPECT_EQ(verdict(claims, "above Bo = 1 the band lies"), V::fails);
   EXPECT_EQ(verdict(claims, "above Bo = 1 beta"), V::fails);
   EXPECT_EQ(verdict(claims, "<f>"), V::fails); // 0.97 against 1.2
+  EXPECT_EQ(verdict(claims, "below Bo = 1 the force tail"), V::holds);
+  EXPECT_EQ(verdict(claims, "above Bo = 1 the force tail's alpha and f0 fall, f* = f/<f>"),
+            V::holds);
+  // ours: alpha 1.36 throughout, f0 over <f> rising with cohesion, over <f+> falling a little
+  for (auto &r : sweep) {
+    const bool weak_row = r.bond_number->value < 1.0;
+    r.tail_alpha = Measured{1.36, 0.02};
+    r.tail_f0 = Measured{weak_row ? 1.33 : 2.0, 0.02};
+    r.tail_f0_repulsive = Measured{weak_row ? 1.31 : 1.25, 0.02};
+  }
+  const auto tails = judge_claims(sweep);
+  EXPECT_EQ(verdict(tails, "below Bo = 1 the force tail"), V::fails); // alpha 1.36 < 1.5
+  EXPECT_EQ(verdict(tails, "above Bo = 1 the force tail's alpha and f0 fall, f* = f/<f>"),
+            V::fails);
+  EXPECT_EQ(verdict(tails, "above Bo = 1 the force tail's alpha and f0 fall, f* = f/<f+>"),
+            V::fails); // f0 falls by 0.06, but alpha does not
+  EXPECT_CONTAINS(claims_markdown(tails),
+                  "| Bo 0.00: alpha 1.360 ± 0.020, f0 1.330 ± 0.020; Bo 0.50: alpha 1.360");
+  EXPECT_CONTAINS(claims_markdown(tails), "alpha +0.000 ± 0.028, f0 -0.060 ± 0.028");
+  // within two fit errors of the paper's band is no failure
+  sweep[1].tail_alpha = Measured{1.6 + 0.1 + 0.03, 0.02};
+  sweep[1].tail_f0 = Measured{1.4, 0.02};
+  sweep[0].tail_alpha = sweep[1].tail_alpha;
+  sweep[0].tail_f0 = sweep[1].tail_f0;
+  EXPECT_EQ(verdict(judge_claims(sweep), "below Bo = 1 the force tail"), V::holds);
+  sweep[0].tail_alpha = Measured{1.6 + 0.1 + 0.05, 0.02};
+  EXPECT_EQ(verdict(judge_claims(sweep), "below Bo = 1 the force tail"), V::fails);
   // without a row above Bo = 1 the cohesion claims are not tested, and say why
   sweep.pop_back();
   const auto weak = judge_claims(sweep);
   EXPECT_EQ(verdict(weak, "above Bo = 1 the band is wider"), V::not_tested);
   EXPECT_CONTAINS(claims_markdown(weak), "needs the Bo = 0 row and one above Bo = 1");
+  EXPECT_EQ(verdict(weak, "above Bo = 1 the force tail's alpha and f0 fall, f* = f/<f+>"),
+            V::not_tested);
+  for (auto &r : sweep) r.tail_alpha.reset();
+  EXPECT_CONTAINS(claims_markdown(judge_claims(sweep)), "no row below Bo = 1 with a tail fit");
 }
 
 } // namespace

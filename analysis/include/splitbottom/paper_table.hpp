@@ -87,7 +87,10 @@ const char *to_string(ClaimVerdict::Verdict v);
 //   above Bo = 1 the band is wider (W at z/H = 0.6 of the highest Bo over Ries' Wtop at Bo = 0
 //   above 1) and further inward (Rc at the top smaller);
 //   beta falls and gamma rises with Bo above Bo = 1 (between Bo = 0 and the highest Bo);
-//   <f> does not depend on kc (<f>/<f>_Shaebani within 5 % of its mean on every row with forces).
+//   <f> does not depend on kc (<f>/<f>_Shaebani within 5 % of its mean on every row with forces);
+//   below Bo = 1 the force tail has the paper's alpha and f0 (PaperTail: no row's value further
+//   than two fit errors outside its tolerance); above Bo = 1 alpha and f0 fall (between Bo = 0
+//   and the highest Bo), with f* = f/<f> and again with f* = f/<f+>.
 // With the paper's rows, the evidence quotes its own values between its Bo = 0 and highest row.
 std::vector<ClaimVerdict> judge_claims(const std::vector<SweepRow> &ours,
                                        const std::vector<PaperRow> &paper = {});
