@@ -8,7 +8,7 @@
 #
 #   bench/table1.sh [--results DIR]      (default bench/results/table1)
 #
-# Windows: 0.1-0.5 rad (the 0.5 rad runs, campaign-paperset{,-s1,-s2,-s3}) and 0.5-1.5 rad (the
+# Windows: 0.1-0.5 rad (the 0.5 rad runs, campaign-paperset{,-s1,-s2,-s3,-s5}) and 0.5-1.5 rad (the
 # runs continued to 1.0 or 1.5 rad, campaign-paperset{,-s1,-s2}-long). Each folder is one packing.
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
@@ -26,7 +26,7 @@ done
 mkdir -p "$results"
 trap 'rm -f "$results"/.window-*.md "$results"/.effects-*.png' EXIT
 declare -A windows=(
-  [0.1-0.5rad]="campaign-paperset campaign-paperset-s1 campaign-paperset-s2 campaign-paperset-s3"
+  [0.1-0.5rad]="campaign-paperset campaign-paperset-s1 campaign-paperset-s2 campaign-paperset-s3 campaign-paperset-s5"
   [0.5-1.5rad]="campaign-paperset-long campaign-paperset-s1-long campaign-paperset-s2-long"
 )
 for w in 0.1-0.5rad 0.5-1.5rad; do
