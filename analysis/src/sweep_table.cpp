@@ -146,21 +146,20 @@ void read_forces(const fs::path &file, SweepRow &row)
     }
     row.layers.push_back(std::move(fl));
     if (i == 0) continue; // next to the glued bottom: not in the summary
+    const ForceLayer &kept = row.layers.back();
     const double n = number(l, "n_contacts", file);
-    ratio += n * number(l, "mean_force_N", file) / number(l, "shaebani_mean_force_N", file);
-    attractive += n * number(l, "fraction_attractive", file);
+    ratio += n * kept.mean_force_N / kept.shaebani_mean_force_N;
+    attractive += n * kept.fraction_attractive;
     contacts += n;
     ++row.force_layers;
-    if (l.contains("tail")) {
-      if (const auto a = parameter(l["tail"], "alpha", file)) alpha.add(*a);
-      if (const auto f = parameter(l["tail"], "f0", file)) {
-        f0.add(*f);
-        // P(x) ~ exp(-(x/f0)^alpha) with x = f/<f> is, with x' = f/<f+>, the same law of f0
-        // <f>/<f+>
-        if (fl.mean_positive_force_N > 0.0) {
-          const double r = fl.mean_force_N / fl.mean_positive_force_N;
-          f0_repulsive.add(Measured{f->value * r, f->error * r});
-        }
+    if (kept.tail_alpha) alpha.add(*kept.tail_alpha);
+    if (const auto &f = kept.tail_f0) {
+      f0.add(*f);
+      // P(x) ~ exp(-(x/f0)^alpha) with x = f/<f> is, with x' = f/<f+>, the same law of f0
+      // <f>/<f+>
+      if (kept.mean_positive_force_N > 0.0) {
+        const double r = kept.mean_force_N / kept.mean_positive_force_N;
+        f0_repulsive.add(Measured{f->value * r, f->error * r});
       }
     }
   }
