@@ -28,6 +28,9 @@
 #   long                      1.5 rad instead of 0.5
 #   sparse-profile            the velocity profile sampled about 100 times per block (the decks'
 #                             default now) instead of every 10 steps: the same trajectory
+#   glue-sparse               the reference packing glued again with glue_keep = 0.355 (in.reglue:
+#                             a third of the touching grains glued, the rest mobile; at full size
+#                             2.98 % of the grains glued against 8.45 %, the paper's text: about 3 %)
 #   stiff-floor               a floor of 5000 N/m under the mobile grains (the reference packing):
 #                             holds the grains wedged into the glued bottom's gaps at the split
 #   count                     the paper's mobile grain count, 4 x 34518 scaled by the cell's volume
@@ -71,7 +74,7 @@ only=
 no_run=
 side_by_side=
 segment=()
-all_variants="ref-s4711 ref-s1 ref-s2 base-floor-s4711 base-floor-s1 base-floor-s2 range-s4711 range-s1 range-s2 spring luding dt25 kp110 kp110-s1 kp110-s2 kp110-kc75-s1 kp110-kc75-s2 rate2 rate1 long sparse-profile count stiff-floor fill-s4711 fill-s1 fill-s2 rate0.16 rate1-s1 rate1-s2"
+all_variants="ref-s4711 ref-s1 ref-s2 base-floor-s4711 base-floor-s1 base-floor-s2 range-s4711 range-s1 range-s2 spring luding dt25 kp110 kp110-s1 kp110-s2 kp110-kc75-s1 kp110-kc75-s2 rate2 rate1 long sparse-profile count stiff-floor fill-s4711 fill-s1 fill-s2 rate0.16 rate1-s1 rate1-s2 glue-sparse"
 while [[ $# -gt 0 ]]; do
   case $1 in
     --runs) runs=${2:?}; shift 2 ;;
@@ -97,6 +100,22 @@ base=(--scene half --np "$np" --var dt_frac=12.5 --var profile_nevery=10 --var f
 # that change only the shear
 ref_packing() { "$root/inputs/run-scene" "${base[@]}" --var seed="${1:-4711}" --fill-only --out "$runs/ref-s${1:-4711}"; }
 
+# a packing glued again by glue.lmp's rule with other knobs (in.reglue): the same grains in the
+# same places, so that only the glued layer differs from the packing's own runs
+reglued_packing() { # <packing> <name> <lmp -var pairs ...>
+  local src=$1 name=$2 dst=$runs/$2/packings/$2.restart
+  shift 2
+  if [[ ! -f $dst ]]; then
+    mkdir -p "$(dirname "$dst")"
+    "$LMP" -nocite -log "${dst%.restart}.log" -screen none -in "$root/inputs/split-bottom/in.reglue" \
+      -var deckdir "$root/inputs/split-bottom" -var scale 0.5 -var packing_in "$src" \
+      -var packing "$dst" "$@" >&2 ||
+      { echo "screening: in.reglue of $src failed (${dst%.restart}.log)" >&2; return 2; }
+    grep GLUED "${dst%.restart}.log" >&2
+  fi
+  echo "$dst"
+}
+
 knobs() {
   case $1 in
     ref-s*) echo "--var seed=${1#ref-s}" ;;
@@ -114,6 +133,7 @@ knobs() {
     sparse-profile) echo "--packing $(ref_packing) --var profile_nevery=0" ;;
     count) echo "--var seed=4711 --var n_mobile=17259 --var fill_excess=1.6" ;; # 1.25 makes 17189
     stiff-floor) echo "--packing $(ref_packing) --var floor_k=5000" ;;
+    glue-sparse) echo "--packing $(reglued_packing "$(ref_packing)" glue-sparse -var glue_keep 0.355)" ;;
     base-floor-s*) echo "--var seed=${1#base-floor-s}" ;; # the ref-s* run itself, analysed differently
     range-s*) echo "--var seed=${1#range-s}" ;;
     fill-s*) echo "--var seed=${1#fill-s} --var fill_dt_frac=12.5 --var drop_skin=0.3 --var settle_tol=3e-3 --var cut_tol=3e-2" ;;
@@ -140,6 +160,7 @@ kcs_of() { case $1 in kp110-kc75-s*) echo "0 75" ;; *) echo "0 50" ;; esac; }
 
 source "$root/tools/toolchain.sh"
 need_sbtool
+[[ -n $no_run ]] || need_lmp
 sbtool=$SBTOOL
 failed=0
 for v in $variants; do
@@ -214,7 +235,7 @@ for d in "$results"/*/; do
   # the variants on a reference run's packing, paired with that run (packing scatter drops out)
   r=$(reanalysed "$v")
   case $v in
-    spring | luding | dt25 | rate2 | rate1 | rate0.16 | long | sparse-profile | stiff-floor) r=ref-s4711 ;;
+    spring | luding | dt25 | rate2 | rate1 | rate0.16 | long | sparse-profile | stiff-floor | glue-sparse) r=ref-s4711 ;;
     # kp enters the fill: not the same packing, but the reference's seed (pooled over seeds)
     kp110) r=ref-s4711 ;;
     kp110-s*) r=ref-s${v#kp110-s} ;;

@@ -367,6 +367,7 @@ TEST(SceneDecks, BadKnobsStopBeforeRunning)
       {"bad-fill-walls", "-var wall_every 2.5", "wall_every = 2.5 must be a whole number >= 0"},
       {"bad-glue-gap", "-var glue_gap 0", "glue_gap = 0 must be > 0"},
       {"bad-split-gap", "-var split_gap -1", "split_gap = -1 must be >= 0"},
+      {"bad-glue-keep", "-var glue_keep 0", "glue_keep = 0 must be in (0, 1]"},
       {"wide-split-gap", "-var scale 0.25 -var split_gap 3", "split_gap = 3 leaves less than"},
       {"bad-depth", "-var H0 0.05", "deep_ok 1"},
   };
@@ -478,7 +479,9 @@ print "KEPT $(count(free,kept)) BELOW $(count(free,lower)) GLUED $(count(all)-co
 // in.reglue glues the fixture's packing again by glue.lmp's rule: with split_gap = 0 exactly as the
 // fill did, the contacts' histories kept (the same forces); with split_gap = 1 a strip of floor one
 // largest diameter wide stays free at Rs, and only the bottom grains that reach into it are let go;
-// no grain moves. A packing of another scale stops with an error naming it, and writes nothing.
+// with glue_keep = 0.355 about that fraction of the glued grains stays glued, on the bottom and on
+// both cylinders alike, and the rest become mobile; no grain moves. A packing of another scale
+// stops with an error naming it, and writes nothing.
 TEST(SceneDecks, ReglueLeavesTheFloorFreeAtTheSplit)
 {
   const fs::path packing = fixture_packing();
@@ -560,6 +563,31 @@ write_dump all custom atoms.dump id type x y z radius fx fy fz modify format flo
   EXPECT_GT(freed, 20);
   EXPECT_GE(rotating_inner - static_outer, 2 * amax * (1 - 1e-12)) << "the free floor at Rs";
   EXPECT_LT(rotating_inner - static_outer, 2 * amax + 2 * 2 * amax) << "more let go than needed";
+
+  const auto sparse = reglue("reglue-keep", "-var scale 0.25 -var glue_keep 0.355");
+  ASSERT_EQ(sparse.exit_code, 0) << sparse.output;
+  const auto rows_k = read("reglue-read-keep", sparse.dir / "rg.restart");
+  ASSERT_EQ(rows_k.size(), before.size());
+  // glued before / still glued, on the bottom and on the cylinders
+  std::array<int, 2> was{}, kept{};
+  for (const auto &[id, g] : before) {
+    const Row &k = rows_k.at(id);
+    EXPECT_TRUE(k.x == g.x && k.y == g.y && k.z == g.z) << "grain " << id << " moved";
+    if (g.type == 1) {
+      EXPECT_EQ(k.type, 1) << "grain " << id << ": glue_keep only lets go";
+      continue;
+    }
+    EXPECT_TRUE(k.type == g.type || k.type == 1) << "grain " << id << ": type " << k.type;
+    const int where = g.z < 2 * g.radius ? 0 : 1;
+    ++was[where];
+    kept[where] += k.type != 1;
+  }
+  for (int where : {0, 1}) {
+    ASSERT_GT(was[where], 100) << where;
+    EXPECT_NEAR(static_cast<double>(kept[where]) / was[where], 0.355, 0.05)
+        << (where == 0 ? "the bottom" : "the cylinders") << ": " << kept[where] << " of "
+        << was[where];
+  }
 
   const auto other_scale = reglue("reglue-scale", "-var scale 0.5");
   EXPECT_NE(other_scale.exit_code, 0);
