@@ -28,9 +28,14 @@
 #   long                      1.5 rad instead of 0.5
 #   sparse-profile            the velocity profile sampled about 100 times per block (the decks'
 #                             default now) instead of every 10 steps: the same trajectory
-#   glue-sparse               the reference packing glued again with glue_keep = 0.355 (in.reglue:
+#   glue-sparse               glue-full's packing glued again with glue_keep = 0.355 (in.reglue:
 #                             a third of the touching grains glued, the rest mobile; at full size
 #                             2.98 % of the grains glued against 8.45 %, the paper's text: about 3 %)
+#   glue-full                 the packing glue-sparse reglues, sheared as filled: its pair. The
+#                             decks' fill of seed 4711 is no longer ref-s4711's packing (14884
+#                             mobile grains, 1793 rotating; ref-s4711 14900, 1783)
+#   glue-full-s1 glue-sparse-s1 glue-full-s2 glue-sparse-s2
+#                             the same pair on the decks' fills of seeds 1 and 2 (its scatter)
 #   stiff-floor               a floor of 5000 N/m under the mobile grains (the reference packing):
 #                             holds the grains wedged into the glued bottom's gaps at the split
 #   count                     the paper's mobile grain count, 4 x 34518 scaled by the cell's volume
@@ -74,7 +79,7 @@ only=
 no_run=
 side_by_side=
 segment=()
-all_variants="ref-s4711 ref-s1 ref-s2 base-floor-s4711 base-floor-s1 base-floor-s2 range-s4711 range-s1 range-s2 spring luding dt25 kp110 kp110-s1 kp110-s2 kp110-kc75-s1 kp110-kc75-s2 rate2 rate1 long sparse-profile count stiff-floor fill-s4711 fill-s1 fill-s2 rate0.16 rate1-s1 rate1-s2 glue-sparse"
+all_variants="ref-s4711 ref-s1 ref-s2 base-floor-s4711 base-floor-s1 base-floor-s2 range-s4711 range-s1 range-s2 spring luding dt25 kp110 kp110-s1 kp110-s2 kp110-kc75-s1 kp110-kc75-s2 rate2 rate1 long sparse-profile count stiff-floor fill-s4711 fill-s1 fill-s2 rate0.16 rate1-s1 rate1-s2 glue-full glue-sparse glue-full-s1 glue-sparse-s1 glue-full-s2 glue-sparse-s2"
 while [[ $# -gt 0 ]]; do
   case $1 in
     --runs) runs=${2:?}; shift 2 ;;
@@ -133,7 +138,10 @@ knobs() {
     sparse-profile) echo "--packing $(ref_packing) --var profile_nevery=0" ;;
     count) echo "--var seed=4711 --var n_mobile=17259 --var fill_excess=1.6" ;; # 1.25 makes 17189
     stiff-floor) echo "--packing $(ref_packing) --var floor_k=5000" ;;
+    glue-full) echo "--packing $(ref_packing)" ;;
+    glue-full-s*) echo "--packing $(ref_packing "${1#glue-full-s}")" ;;
     glue-sparse) echo "--packing $(reglued_packing "$(ref_packing)" glue-sparse -var glue_keep 0.355)" ;;
+    glue-sparse-s*) echo "--packing $(reglued_packing "$(ref_packing "${1#glue-sparse-s}")" "$1" -var glue_keep 0.355)" ;;
     base-floor-s*) echo "--var seed=${1#base-floor-s}" ;; # the ref-s* run itself, analysed differently
     range-s*) echo "--var seed=${1#range-s}" ;;
     fill-s*) echo "--var seed=${1#fill-s} --var fill_dt_frac=12.5 --var drop_skin=0.3 --var settle_tol=3e-3 --var cut_tol=3e-2" ;;
@@ -235,7 +243,11 @@ for d in "$results"/*/; do
   # the variants on a reference run's packing, paired with that run (packing scatter drops out)
   r=$(reanalysed "$v")
   case $v in
-    spring | luding | dt25 | rate2 | rate1 | rate0.16 | long | sparse-profile | stiff-floor | glue-sparse) r=ref-s4711 ;;
+    spring | luding | dt25 | rate2 | rate1 | rate0.16 | long | sparse-profile | stiff-floor) r=ref-s4711 ;;
+    glue-sparse) r=glue-full ;; # the same packing, glued as filled
+    glue-sparse-s*) r=glue-full-s${v#glue-sparse-s} ;;
+    glue-full) r=ref-s4711 ;; # another fill of the same seed
+    glue-full-s*) r=ref-s${v#glue-full-s} ;;
     # kp enters the fill: not the same packing, but the reference's seed (pooled over seeds)
     kp110) r=ref-s4711 ;;
     kp110-s*) r=ref-s${v#kp110-s} ;;
