@@ -106,9 +106,11 @@ base=(--scene half --np "$np" --var dt_frac=12.5 --var profile_nevery=10 --var f
 ref_packing() { "$root/inputs/run-scene" "${base[@]}" --var seed="${1:-4711}" --fill-only --out "$runs/ref-s${1:-4711}"; }
 
 # a packing glued again by glue.lmp's rule with other knobs (in.reglue): the same grains in the
-# same places, so that only the glued layer differs from the packing's own runs
+# same places, so that only the glued layer differs from the packing's own runs; named after its
+# source (whose name is the fill's key), so that a new fill makes a new one
 reglued_packing() { # <packing> <name> <lmp -var pairs ...>
-  local src=$1 name=$2 dst=$runs/$2/packings/$2.restart
+  local src=$1 dst
+  dst=$runs/$2/packings/$(basename "$src" .restart)-$2.restart
   shift 2
   if [[ ! -f $dst ]]; then
     mkdir -p "$(dirname "$dst")"
@@ -116,7 +118,7 @@ reglued_packing() { # <packing> <name> <lmp -var pairs ...>
       -var deckdir "$root/inputs/split-bottom" -var scale 0.5 -var packing_in "$src" \
       -var packing "$dst" "$@" >&2 ||
       { echo "screening: in.reglue of $src failed (${dst%.restart}.log)" >&2; return 2; }
-    grep GLUED "${dst%.restart}.log" >&2
+    grep "^GLUED" "${dst%.restart}.log" >&2
   fi
   echo "$dst"
 }
