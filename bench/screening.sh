@@ -109,13 +109,15 @@ ref_packing() { "$root/inputs/run-scene" "${base[@]}" --var seed="${1:-4711}" --
 # same places, so that only the glued layer differs from the packing's own runs; named after its
 # source (whose name is the fill's key), so that a new fill makes a new one
 reglued_packing() { # <packing> <name> <lmp -var pairs ...>
-  local src=$1 dst
+  local src=$1 dst scale
   dst=$runs/$2/packings/$(basename "$src" .restart)-$2.restart
   shift 2
   if [[ ! -f $dst ]]; then
     mkdir -p "$(dirname "$dst")"
+    # the scene's scale, from run-scene (its one home)
+    scale=$("$root/inputs/run-scene" --scene half --describe | sed -n 's/^scale=//p')
     "$LMP" -nocite -log "${dst%.restart}.log" -screen none -in "$root/inputs/split-bottom/in.reglue" \
-      -var deckdir "$root/inputs/split-bottom" -var scale 0.5 -var packing_in "$src" \
+      -var deckdir "$root/inputs/split-bottom" -var scale "$scale" -var packing_in "$src" \
       -var packing "$dst" "$@" >&2 ||
       { echo "screening: in.reglue of $src failed (${dst%.restart}.log)" >&2; return 2; }
     grep "^GLUED" "${dst%.restart}.log" >&2
@@ -140,10 +142,9 @@ knobs() {
     sparse-profile) echo "--packing $(ref_packing) --var profile_nevery=0" ;;
     count) echo "--var seed=4711 --var n_mobile=17259 --var fill_excess=1.6" ;; # 1.25 makes 17189
     stiff-floor) echo "--packing $(ref_packing) --var floor_k=5000" ;;
-    glue-full) echo "--packing $(ref_packing)" ;;
-    glue-full-s*) echo "--packing $(ref_packing "${1#glue-full-s}")" ;;
-    glue-sparse) echo "--packing $(reglued_packing "$(ref_packing)" glue-sparse -var glue_keep 0.355)" ;;
-    glue-sparse-s*) echo "--packing $(reglued_packing "$(ref_packing "${1#glue-sparse-s}")" "$1" -var glue_keep 0.355)" ;;
+    # glue-full and glue-sparse on seed 4711, glue-*-s<seed> on another
+    glue-full*) s=${1#glue-full} && echo "--packing $(ref_packing "${s#-s}")" ;;
+    glue-sparse*) s=${1#glue-sparse} && echo "--packing $(reglued_packing "$(ref_packing "${s#-s}")" "$1" -var glue_keep 0.355)" ;;
     base-floor-s*) echo "--var seed=${1#base-floor-s}" ;; # the ref-s* run itself, analysed differently
     range-s*) echo "--var seed=${1#range-s}" ;;
     fill-s*) echo "--var seed=${1#fill-s} --var fill_dt_frac=12.5 --var drop_skin=0.3 --var settle_tol=3e-3 --var cut_tol=3e-2" ;;
@@ -246,10 +247,8 @@ for d in "$results"/*/; do
   r=$(reanalysed "$v")
   case $v in
     spring | luding | dt25 | rate2 | rate1 | rate0.16 | long | sparse-profile | stiff-floor) r=ref-s4711 ;;
-    glue-sparse) r=glue-full ;; # the same packing, glued as filled
-    glue-sparse-s*) r=glue-full-s${v#glue-sparse-s} ;;
-    glue-full) r=ref-s4711 ;; # another fill of the same seed
-    glue-full-s*) r=ref-s${v#glue-full-s} ;;
+    glue-sparse*) r=glue-full${v#glue-sparse} ;; # the same packing, glued as filled
+    glue-full*) s=${v#glue-full} && s=${s#-s} && r=ref-s${s:-4711} ;; # another fill of that seed
     # kp enters the fill: not the same packing, but the reference's seed (pooled over seeds)
     kp110) r=ref-s4711 ;;
     kp110-s*) r=ref-s${v#kp110-s} ;;
