@@ -19,7 +19,10 @@
 #   dt25                      dt = t_c/25
 #   rate2                     rotation 2 x 2 pi 0.01 rad/s (2 times slower, 2 times the steps)
 #   rate1                     rotation 2 pi 0.01 rad/s (4 times slower, 4 times the steps)
-#   rate0.16                  rotation 0.01 rad/s, the paper's text (25 times the steps)
+#   rate0.16                  rotation 0.01 rad/s, the paper's text (25 times the steps), on the
+#                             decks' fill of seed 4711 (glue-full's packing, which is its pair)
+#   rate0.16-s1 rate0.16-s2   the same on the decks' fills of seeds 1 and 2 (its scatter), paired
+#                             with glue-full-s1 and glue-full-s2
 #   rate1-s1 rate1-s2         rate1 on packings of seeds 1 and 2 (its scatter): the decks have
 #                             changed since ref-s1 and ref-s2 were filled (the packings' keys
 #                             differ; seed 1 now glues 1776 bottom grains, then 1777), so these
@@ -79,7 +82,7 @@ only=
 no_run=
 side_by_side=
 segment=()
-all_variants="ref-s4711 ref-s1 ref-s2 base-floor-s4711 base-floor-s1 base-floor-s2 range-s4711 range-s1 range-s2 spring luding dt25 kp110 kp110-s1 kp110-s2 kp110-kc75-s1 kp110-kc75-s2 rate2 rate1 long sparse-profile count stiff-floor fill-s4711 fill-s1 fill-s2 rate0.16 rate1-s1 rate1-s2 glue-full glue-sparse glue-full-s1 glue-sparse-s1 glue-full-s2 glue-sparse-s2"
+all_variants="ref-s4711 ref-s1 ref-s2 base-floor-s4711 base-floor-s1 base-floor-s2 range-s4711 range-s1 range-s2 spring luding dt25 kp110 kp110-s1 kp110-s2 kp110-kc75-s1 kp110-kc75-s2 rate2 rate1 long sparse-profile count stiff-floor fill-s4711 fill-s1 fill-s2 rate0.16 rate0.16-s1 rate0.16-s2 rate1-s1 rate1-s2 glue-full glue-sparse glue-full-s1 glue-sparse-s1 glue-full-s2 glue-sparse-s2"
 while [[ $# -gt 0 ]]; do
   case $1 in
     --runs) runs=${2:?}; shift 2 ;;
@@ -137,7 +140,7 @@ knobs() {
     rate2) echo "--packing $(ref_packing) --var speedup=2" ;;
     rate1) echo "--packing $(ref_packing) --var speedup=1" ;;
     rate1-s*) echo "--packing $(ref_packing "${1#rate1-s}") --var speedup=1" ;;
-    rate0.16) echo "--packing $(ref_packing) --var speedup=0.159154943091895" ;;
+    rate0.16*) s=${1#rate0.16} && echo "--packing $(ref_packing "${s#-s}") --var speedup=0.159154943091895" ;;
     long) echo "--packing $(ref_packing) --var angle=1.5" ;;
     sparse-profile) echo "--packing $(ref_packing) --var profile_nevery=0" ;;
     count) echo "--var seed=4711 --var n_mobile=17259 --var fill_excess=1.6" ;; # 1.25 makes 17189
@@ -246,7 +249,8 @@ for d in "$results"/*/; do
   # the variants on a reference run's packing, paired with that run (packing scatter drops out)
   r=$(reanalysed "$v")
   case $v in
-    spring | luding | dt25 | rate2 | rate1 | rate0.16 | long | sparse-profile | stiff-floor) r=ref-s4711 ;;
+    spring | luding | dt25 | rate2 | rate1 | long | sparse-profile | stiff-floor) r=ref-s4711 ;;
+    rate0.16*) r=glue-full${v#rate0.16} ;; # the decks' fill of that seed at 4 x 2 pi 0.01 rad/s
     glue-sparse*) r=glue-full${v#glue-sparse} ;; # the same packing, glued as filled
     glue-full*) s=${v#glue-full} && s=${s#-s} && r=ref-s${s:-4711} ;; # another fill of that seed
     # kp enters the fill: not the same packing, but the reference's seed (pooled over seeds)
