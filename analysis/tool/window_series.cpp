@@ -134,7 +134,9 @@ std::string steady_state_markdown(const WindowSeries &series,
       "|\n|---|---|---|---|---|---|---|---|---|\n";
   std::optional<double> window_from; // the latest settling angle of all quantities
   std::vector<std::string> unsettled;
+  // the run's last window middle, which a quantity too short to fit still reaches
   double last = 0.0;
+  for (const auto &r : series.rows) last = std::max(last, 0.5 * (r.from_rad + r.to_rad));
   for (const auto &q : kQuantities) {
     std::vector<splitbottom::AngleSample> samples;
     for (const auto &r : series.rows)

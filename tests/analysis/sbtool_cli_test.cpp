@@ -495,6 +495,11 @@ TEST_F(SbtoolCli, SteadyTellsWhereEachQuantitySettles)
   EXPECT_NE(late.output.find("2 windows from 1.2 rad on: the steady state needs at least 3"),
             std::string::npos)
       << late.output;
+  // ... and the run's reach is its last window, even when no quantity could be fitted
+  EXPECT_NE(late.output.find("Not settled within the run (to 1.35 rad): Rc at the top (mm), W at "
+                             "the top (mm), beta, gamma, <delta>/delta^p_max."),
+            std::string::npos)
+      << late.output;
 }
 
 TEST_F(SbtoolCli, PlotTakesTheGeometryFromTheFit)
