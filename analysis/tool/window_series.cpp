@@ -152,7 +152,6 @@ std::string steady_state_markdown(const WindowSeries &series,
       unsettled.push_back(q.name);
       continue;
     }
-    last = std::max(last, s.last_rad);
     std::string theta_r = "—", tail = "—", drift = "—";
     if (s.approach == splitbottom::Approach::relaxing ||
         s.approach == splitbottom::Approach::creeping) {
