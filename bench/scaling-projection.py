@@ -12,7 +12,7 @@ on one rank), c_g (cost per ghost-step, an upper bound) and f(P) (imbalance, ben
 
   bench/scaling-projection.py --W 0.150 --other1 0.0017 --cg 0.155 \
       --grid-imbalance 4:1.004,16:1.21,64:1.56 --slab-imbalance 4:1.0,16:1.001,64:1.004 \
-      --parameters bench/results/screening/ref-s4711/kc0/parameters.txt --grains 150865
+      --parameters studies/screening/results/ref-s4711/kc0/parameters.txt --grains 150865
 
 The cell, the grain radii and the steps per 0.5 rad come from a run's parameters.txt (in.shear
 writes it; any scale: the cell is scaled to the paper's), the grain count of the paper scene

@@ -80,7 +80,7 @@ for label in reference $variants; do
   esac
   dest=$results/$label
   if [[ ! -f $dest/fit.json || $run/scene.env -nt $dest/fit.json ]]; then
-    SBTOOL=$sbtool "$ROOT/bench/analyse-run.sh" "$run" "$dest" --skip-angle "$skip" --no-forces "${how[@]}" ||
+    SBTOOL=$sbtool "$ROOT/studies/analyse-run" "$run" "$dest" --skip-angle "$skip" --no-forces "${how[@]}" ||
       [[ $? -eq 1 ]] || { echo "speed-accuracy: $label: analysis failed" >&2; continue; }
   fi
   [[ $label == reference ]] || folders+=("$label")

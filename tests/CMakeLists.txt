@@ -1,5 +1,6 @@
 if(SPLITBOTTOM_BUILD_ANALYSIS)
   add_subdirectory(analysis)
+  add_subdirectory(studies)
 endif()
 if(SPLITBOTTOM_BUILD_PLUGIN AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/plugin)
   add_subdirectory(plugin)

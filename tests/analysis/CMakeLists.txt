@@ -31,7 +31,7 @@ add_executable(splitbottom_analysis_tests
 target_link_libraries(splitbottom_analysis_tests
   PRIVATE splitbottom_analysis GTest::gtest_main nlohmann_json::nlohmann_json)
 # run_info_test checks the cell constants against the deck's parameters.lmp, paper_table_test
-# reads bench/paper/table1.csv
+# reads studies/paper/table1.csv
 target_compile_definitions(splitbottom_analysis_tests PRIVATE
   SPLITBOTTOM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(splitbottom_analysis_tests)
@@ -47,14 +47,3 @@ target_compile_definitions(sbtool_cli_tests PRIVATE
   SBTOOL_TEST_WORKDIR="${CMAKE_CURRENT_BINARY_DIR}/sbtool_cli_work")
 add_dependencies(sbtool_cli_tests sbtool)
 gtest_discover_tests(sbtool_cli_tests)
-
-# The committed Table I over packings regenerates from the committed analyses (bench/table1.sh).
-add_test(NAME table1_regenerates
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/table1-regenerates.sh ${CMAKE_CURRENT_BINARY_DIR}/table1_work)
-set_tests_properties(table1_regenerates PROPERTIES ENVIRONMENT "SBTOOL=$<TARGET_FILE:sbtool>")
-
-# Every committed sweep's Table I side by side regenerates from its analyses (bench/side-by-side.sh).
-add_test(NAME side_by_side_regenerates
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/side-by-side-regenerates.sh
-          ${CMAKE_CURRENT_BINARY_DIR}/side_by_side_work)
-set_tests_properties(side_by_side_regenerates PROPERTIES ENVIRONMENT "SBTOOL=$<TARGET_FILE:sbtool>")

@@ -66,7 +66,7 @@ ClaimVerdict::Verdict verdict(const std::vector<ClaimVerdict> &claims, const std
 
 std::vector<PaperRow> paper()
 {
-  return read_paper_table_csv(SPLITBOTTOM_SOURCE_DIR "/bench/paper/table1.csv");
+  return read_paper_table_csv(SPLITBOTTOM_SOURCE_DIR "/studies/paper/table1.csv");
 }
 
 TEST(PackingTable, ColumnsAreMeanAndSdOverThePackingsThatRanEachKc)

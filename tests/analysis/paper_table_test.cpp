@@ -49,7 +49,7 @@ ClaimVerdict::Verdict verdict(const std::vector<ClaimVerdict> &claims, const std
 
 TEST(PaperTable, ReadsTheCommittedTable)
 {
-  const auto rows = read_paper_table_csv(SPLITBOTTOM_SOURCE_DIR "/bench/paper/table1.csv");
+  const auto rows = read_paper_table_csv(SPLITBOTTOM_SOURCE_DIR "/studies/paper/table1.csv");
   ASSERT_EQ(rows.size(), 8u);
   EXPECT_EQ(rows.front().kc_N_per_m, 0.0);
   EXPECT_DOUBLE_EQ(rows.front().beta, 2.52);
@@ -82,7 +82,7 @@ TEST(PaperTable, ThePapersSweepPassesItsOwnClaims)
   const std::vector<SweepRow> sweep = {row(0, 0.0, 2.52, 0.507, 0.0117, 0.0800, 0.0100, 0.0117),
                                        row(10, 0.33, 2.51, 0.51, 0.0118, 0.0801, 0.0101, 0.0118),
                                        row(100, 2.85, 2.26, 0.713, 0.0170, 0.0750, 0.0160, 0.0165)};
-  const auto paper = read_paper_table_csv(SPLITBOTTOM_SOURCE_DIR "/bench/paper/table1.csv");
+  const auto paper = read_paper_table_csv(SPLITBOTTOM_SOURCE_DIR "/studies/paper/table1.csv");
   const auto claims = judge_claims(sweep, paper);
   for (const auto &c : claims)
     EXPECT_EQ(c.verdict, ClaimVerdict::Verdict::holds) << c.claim << ": " << c.evidence;
@@ -155,7 +155,7 @@ TEST(PaperTable, ANarrowerOutwardBandFailsThem)
 
 TEST(PaperTable, SetsTheResponsePerHeightNextToThePapers)
 {
-  const auto paper = read_paper_table_csv(SPLITBOTTOM_SOURCE_DIR "/bench/paper/table1.csv");
+  const auto paper = read_paper_table_csv(SPLITBOTTOM_SOURCE_DIR "/studies/paper/table1.csv");
   // the paper's curves: at Bo = 0 its Ries law, at Bo = 2.85 the one through 16.0 mm at z/H 0.6
   const PaperRow &p0 = *paper_row_of(paper, 0.0), &p100 = *paper_row_of(paper, 100.0);
   EXPECT_NEAR(paper_width(p0, 1.0), 0.0117, 1e-15);

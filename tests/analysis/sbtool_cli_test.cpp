@@ -184,7 +184,7 @@ TEST_F(SbtoolCli, ThermoPrintsTheAskedColumnsOfTheLastRun)
   EXPECT_EQ(run("thermo --log " + path("none.log") + " --column Step").exit_code, 2);
 }
 
-// One "run" of a sweep in `dir` as bench/analyse-run.sh leaves it: a synthetic profile with
+// One "run" of a sweep in `dir` as studies/analyse-run leaves it: a synthetic profile with
 // Unger's beta, fitted by sbtool fit, its scene.env and a global Bond number.
 ::testing::AssertionResult fitted_run(const fs::path &dir, const std::string &kc,
                                       const std::string &beta, const std::string &bond)
@@ -212,7 +212,7 @@ TEST_F(SbtoolCli, CompareSetsTableIOverPackings)
     ASSERT_TRUE(fitted_run(dir_ / packing / "kc0", "0", beta0, "0"));
     ASSERT_TRUE(fitted_run(dir_ / packing / "kc100", "100", beta100, "2.8"));
   }
-  const std::string paper = SPLITBOTTOM_SOURCE_DIR "/bench/paper/table1.csv";
+  const std::string paper = SPLITBOTTOM_SOURCE_DIR "/studies/paper/table1.csv";
   const std::string refs =
       "compare --reference '" + path("pa") + "' --reference '" + path("pb") + "'";
   // --side-by-side needs the paper's table, and nothing is written without it
@@ -277,7 +277,7 @@ TEST_F(SbtoolCli, TableCollectsFittedRuns)
   EXPECT_NEAR(betas[0], 2.5, 0.05);
   EXPECT_NEAR(betas[1], 2.2, 0.05);
   // next to the paper's Table I: its kc = 0 and 100 rows, and a verdict per claim
-  const std::string paper = SPLITBOTTOM_SOURCE_DIR "/bench/paper/table1.csv";
+  const std::string paper = SPLITBOTTOM_SOURCE_DIR "/studies/paper/table1.csv";
   r = run("table --in '" + path("kc100") + "' --in '" + path("kc0") + "' --paper '" + paper +
           "' --side-by-side '" + path("side.md") + "'");
   ASSERT_EQ(r.exit_code, 0) << r.output;

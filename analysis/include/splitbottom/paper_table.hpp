@@ -14,7 +14,7 @@
 
 namespace splitbottom {
 
-// One row of the paper's Table I (bench/paper/table1.csv), with the kc it belongs to.
+// One row of the paper's Table I (studies/paper/table1.csv), with the kc it belongs to.
 struct PaperRow {
   double kc_N_per_m = 0.0;
   double Bo = 0.0;

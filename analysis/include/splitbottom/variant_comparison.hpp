@@ -1,7 +1,7 @@
 #pragma once
 
 // A screening of parameter variants against the scatter of independent reference runs: for each
-// variant (a folder with one analysis folder per kc, kc<kc>/, as bench/analyse-run.sh writes
+// variant (a folder with one analysis folder per kc, kc<kc>/, as studies/analyse-run writes
 // them), the band's measures at each kc and between the two ends of the kc range, set against the
 // mean and standard deviation of the same measures over the reference variants (independent
 // packings of one parameter set).
