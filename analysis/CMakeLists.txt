@@ -77,34 +77,20 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(splitbottom_analysis PRIVATE -Wall -Wextra -Wpedantic -Wshadow)
 endif()
 
+# Each tool/*_command.cpp registers its subcommand with a static object (tool/command_registry.hpp),
+# so a new command is one new file. They are compiled into the executable itself: from a static
+# library the linker would leave out the object files nothing refers to, registrars and all.
+file(GLOB SBTOOL_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tool/*_command.cpp)
 add_executable(sbtool
   tool/main.cpp
-  tool/accuracy_command.cpp
-  tool/bond_command.cpp
-  tool/compare_command.cpp
-  tool/coarse_command.cpp
-  tool/contacts_command.cpp
-  tool/convert_command.cpp
-  tool/fields_command.cpp
-  tool/fit_command.cpp
-  tool/floor_command.cpp
-  tool/forces_command.cpp
+  tool/command_registry.cpp
   tool/gnuplot.cpp
-  tool/medians_command.cpp
-  tool/plot_command.cpp
-  tool/snapshot_command.cpp
-  tool/stability_command.cpp
-  tool/thermo_command.cpp
-  tool/stress_command.cpp
-  tool/synth_command.cpp
-  tool/table_command.cpp
-  tool/timing_command.cpp
-  tool/windows_command.cpp
-  tool/windows_plot_command.cpp
   tool/window_series.cpp
-  tool/steady_command.cpp
+  ${SBTOOL_COMMAND_SOURCES}
 )
 target_link_libraries(sbtool PRIVATE splitbottom_analysis CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
+# `sbtool --version`
+target_compile_definitions(sbtool PRIVATE SBTOOL_VERSION="${PROJECT_VERSION}")
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(sbtool PRIVATE -Wall -Wextra -Wpedantic -Wshadow)
 endif()

@@ -1,6 +1,6 @@
 // `sbtool accuracy`: cost against accuracy of variants of one run, against a reference analysis.
 
-#include "commands.hpp"
+#include "command_registry.hpp"
 #include "gnuplot.hpp"
 
 #include "splitbottom/speed_accuracy.hpp"
@@ -8,11 +8,22 @@
 #include <fmt/format.h>
 
 #include <filesystem>
+#include <string>
+#include <vector>
 
 namespace fs = std::filesystem;
 
 namespace sbtool {
 namespace {
+
+struct AccuracyArgs {
+  std::string reference;
+  std::vector<std::string> variants;
+  double transient_rad = 0.1;
+  splitbottom::AccuracyTolerance tolerance;
+  std::string csv_out, plot_out, title = "cost against accuracy";
+  std::string gnuplot = "gnuplot";
+};
 
 // |difference| against the cost, one panel per measure, each point labelled with its variant;
 // the tolerance as a dashed line where there is one.
@@ -44,8 +55,6 @@ std::string accuracy_plot(const splitbottom::SpeedAccuracyTable &t, const fs::pa
   }
   return s + "unset multiplot\n";
 }
-
-} // namespace
 
 CLI::App *add_accuracy_command(CLI::App &app, AccuracyArgs &args)
 {
@@ -101,5 +110,9 @@ int run_accuracy(const AccuracyArgs &args)
     if (!r.beta || !r.gamma) return exit_fit_failed;
   return exit_ok;
 }
+
+const CommandRegistrar registrar{"accuracy", add_accuracy_command, run_accuracy};
+
+} // namespace
 
 } // namespace sbtool

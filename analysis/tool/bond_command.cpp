@@ -1,4 +1,4 @@
-#include "commands.hpp"
+#include "command_registry.hpp"
 #include "progress.hpp"
 #include "snapshot_args.hpp"
 
@@ -11,7 +11,9 @@
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
+#include <optional>
 #include <stdexcept>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -134,6 +136,16 @@ LoadedRun load_run(const SnapshotArgs &args)
   return run;
 }
 
+namespace {
+
+struct BondArgs {
+  SnapshotArgs snapshots;
+  double layer_diameters = 2.0;
+  std::optional<double> H_m; // top of the layers; default the run's nominal filling height
+  std::optional<double> p_max_Pa;
+  std::string json_out;
+};
+
 CLI::App *add_bond_command(CLI::App &app, BondArgs &args)
 {
   auto *cmd = app.add_subcommand(
@@ -188,5 +200,9 @@ int run_bond(const BondArgs &args)
   }
   return exit_ok;
 }
+
+const CommandRegistrar registrar{"bond", add_bond_command, run_bond};
+
+} // namespace
 
 } // namespace sbtool

@@ -3,7 +3,7 @@
 // Internal to sbtool: the (r, z) cells and kernel that `coarse` and `stress` share, from the run's
 // cell and its grains.
 
-#include "commands.hpp"
+#include "command_registry.hpp"
 
 #include "splitbottom/coarse_graining.hpp"
 #include "splitbottom/dump_io.hpp"
@@ -14,6 +14,13 @@
 #include <vector>
 
 namespace sbtool {
+
+// The (r, z) cells and kernel of `coarse` and `stress`.
+struct CellGridArgs {
+  double width_radii = 1.0;  // Gaussian width in mean radii; 0: plain bins
+  double bin_radii = 1.0;    // cell size in mean radii (the deck's bins are one a0)
+  double fine_widths = 0.25; // fine-grid cell in widths; 0: the kernel evaluated per grain
+};
 
 void add_cell_grid_options(CLI::App &cmd, CellGridArgs &args);
 

@@ -1,5 +1,5 @@
 #include "cell_grid.hpp"
-#include "commands.hpp"
+#include "command_registry.hpp"
 #include "progress.hpp"
 #include "snapshot_args.hpp"
 
@@ -16,6 +16,7 @@
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
+#include <string>
 
 namespace sbtool {
 
@@ -81,6 +82,15 @@ std::vector<std::int64_t> steps_after(const splitbottom::RunInfo &info,
   return out;
 }
 
+namespace {
+
+struct CoarseArgs {
+  std::string run;
+  CellGridArgs grid;
+  double skip_angle_rad = 0.1;
+  std::string out;
+};
+
 CLI::App *add_coarse_command(CLI::App &app, CoarseArgs &args)
 {
   auto *cmd = app.add_subcommand(
@@ -130,5 +140,9 @@ int run_coarse(const CoarseArgs &args)
              args.out);
   return profile.empty() ? exit_fit_failed : exit_ok;
 }
+
+const CommandRegistrar registrar{"coarse", add_coarse_command, run_coarse};
+
+} // namespace
 
 } // namespace sbtool

@@ -1,6 +1,6 @@
 // `sbtool compare`: parameter variants against the scatter of independent reference runs.
 
-#include "commands.hpp"
+#include "command_registry.hpp"
 #include "gnuplot.hpp"
 #include "snapshot_args.hpp"
 
@@ -12,9 +12,21 @@
 #include <filesystem>
 #include <optional>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 namespace sbtool {
 namespace {
+
+struct CompareArgs {
+  std::vector<std::string> references, variants;
+  std::vector<std::string> paired; // VARIANT=REFERENCE, folder names
+  std::vector<std::string> nulls;  // paired stems that should change nothing
+  std::vector<double> kcs;         // the kc compared [N/m]; empty: the first reference's
+  std::string markdown_out, csv_out;
+  std::string paper_csv, side_by_side_out; // Table I over the references, the paper's next to it
+  std::string effects_plot_out, gnuplot = "gnuplot";
+};
 
 namespace fs = std::filesystem;
 
@@ -98,8 +110,6 @@ std::string write_effects_plot(const splitbottom::PackingTable &t,
   return s + "unset multiplot\n";
 }
 
-} // namespace
-
 CLI::App *add_compare_command(CLI::App &app, CompareArgs &args)
 {
   auto *cmd = app.add_subcommand(
@@ -109,7 +119,7 @@ CLI::App *add_compare_command(CLI::App &app, CompareArgs &args)
                  "height");
   cmd->add_option("--reference", args.references,
                   "A reference variant: a folder with kc<kc>/ analysis folders "
-                  "(bench/analyse-run.sh); two or more, independent packings of one set")
+                  "(studies/analyse-run); two or more, independent packings of one set")
       ->required();
   cmd->add_option("--in", args.variants, "A variant to compare (the same layout)");
   cmd->add_option("--paired", args.paired,
@@ -127,7 +137,7 @@ CLI::App *add_compare_command(CLI::App &app, CompareArgs &args)
   cmd->add_option("--markdown", args.markdown_out, "Write the table as markdown");
   cmd->add_option("--csv", args.csv_out, "Write the table as CSV");
   auto *paper = cmd->add_option("--paper", args.paper_csv,
-                                "The paper's Table I as CSV (bench/paper/table1.csv), for "
+                                "The paper's Table I as CSV (studies/paper/table1.csv), for "
                                 "--side-by-side");
   cmd->add_option("--side-by-side", args.side_by_side_out,
                   "Write Table I over the references (every kc any of them ran, or --kc) next to "
@@ -193,5 +203,9 @@ int run_compare(const CompareArgs &args)
   }
   return exit_ok;
 }
+
+const CommandRegistrar registrar{"compare", add_compare_command, run_compare};
+
+} // namespace
 
 } // namespace sbtool

@@ -1,4 +1,4 @@
-#include "commands.hpp"
+#include "command_registry.hpp"
 #include "gnuplot.hpp"
 #include "snapshot_args.hpp"
 
@@ -10,9 +10,21 @@
 #include <cmath>
 #include <filesystem>
 #include <stdexcept>
+#include <string>
 
 namespace sbtool {
 namespace {
+
+struct ContactsArgs {
+  SnapshotArgs snapshots;
+  std::string what = "chains";
+  double z_min_m = 0.0, z_max_m = 0.0; // chains: the slab
+  double threshold_N = 0.002;          // chains: repulsive forces above this in red
+  std::string fit_json;                // overlap: the band
+  double slab_m = 0.002;               // overlap: height of each slab
+  std::string out;
+  std::string gnuplot = "gnuplot";
+};
 
 namespace fs = std::filesystem;
 
@@ -90,8 +102,6 @@ std::string overlap_plot(const splitbottom::ContactSet &set, const splitbottom::
   return s + "unset multiplot\n";
 }
 
-} // namespace
-
 CLI::App *add_contacts_command(CLI::App &app, ContactsArgs &args)
 {
   auto *cmd = app.add_subcommand(
@@ -146,5 +156,9 @@ int run_contacts(const ContactsArgs &args)
              fs::absolute(args.out).string());
   return exit_ok;
 }
+
+const CommandRegistrar registrar{"contacts", add_contacts_command, run_contacts};
+
+} // namespace
 
 } // namespace sbtool

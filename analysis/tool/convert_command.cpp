@@ -1,4 +1,4 @@
-#include "commands.hpp"
+#include "command_registry.hpp"
 #include "progress.hpp"
 
 #include "splitbottom/dump_io.hpp"
@@ -15,10 +15,18 @@
 #include <filesystem>
 #include <set>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace sbtool {
 namespace {
+
+struct ConvertArgs {
+  std::string run;
+  std::string out;
+  int deflate_level = 4;
+  bool quiet = false;
+};
 
 namespace fs = std::filesystem;
 
@@ -52,8 +60,6 @@ std::string list(const std::vector<std::int64_t> &steps)
   if (steps.size() > 6) text += fmt::format(" ... ({} in all)", steps.size());
   return text;
 }
-
-} // namespace
 
 CLI::App *add_convert_command(CLI::App &app, ConvertArgs &args)
 {
@@ -145,5 +151,9 @@ int run_convert(const ConvertArgs &args)
              megabytes(text_bytes), seconds);
   return exit_ok;
 }
+
+const CommandRegistrar registrar{"convert", add_convert_command, run_convert};
+
+} // namespace
 
 } // namespace sbtool

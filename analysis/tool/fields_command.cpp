@@ -1,4 +1,4 @@
-#include "commands.hpp"
+#include "command_registry.hpp"
 
 #include "splitbottom/axisymmetric_fields.hpp"
 #include "splitbottom/base_height.hpp"
@@ -10,15 +10,37 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include <cstddef>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <optional>
 #include <stdexcept>
+#include <string>
 
 namespace sbtool {
 namespace {
+
+struct FieldsArgs {
+  std::string chunks;
+  std::string run;            // a run folder: omega_rz.txt, rot and dt from it instead
+  double rot_rad_per_s = 0.0; // 0: not given
+  double timestep_s = 0.0;    // 0: not given
+  std::size_t skip_blocks = 0;
+  double skip_time_s = 0.0;
+  double skip_angle_rad = -1.0; // < 0: not given (with --run: 0.1 unless another skip is given)
+  double until_angle_rad = 0.0; // > 0: the window ends there (the approach to the steady state)
+  bool skip_blocks_given = false;
+  bool skip_time_given = false;
+  std::size_t min_blocks = 3;
+  double min_sigma = 1e-6;
+  std::string r_column = "Coord1";
+  std::string z_column = "Coord2";
+  bool allow_incomplete = false;
+  std::string out;
+  std::string json_out;
+};
 
 // With --run and no other skip: the start-up transient of the shear.
 constexpr double kDefaultSkipAngle_rad = 0.1;
@@ -26,8 +48,6 @@ constexpr double kDefaultSkipAngle_rad = 0.1;
 // whole multiples of nevery steps), so a block that starts within 1% of the skip angle before it
 // counts as starting at it.
 constexpr double kSkipAngleSlack = 0.01;
-
-} // namespace
 
 CLI::App *add_fields_command(CLI::App &app, FieldsArgs &args)
 {
@@ -206,5 +226,9 @@ int run_fields(const FieldsArgs &args)
   }
   return exit_ok;
 }
+
+const CommandRegistrar registrar{"fields", add_fields_command, run_fields};
+
+} // namespace
 
 } // namespace sbtool

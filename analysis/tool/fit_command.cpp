@@ -1,4 +1,4 @@
-#include "commands.hpp"
+#include "command_registry.hpp"
 
 #include "splitbottom/band_analysis.hpp"
 #include "splitbottom/band_report.hpp"
@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include <cstddef>
 #include <cstdio>
 #include <fstream>
 #include <stdexcept>
@@ -15,6 +16,23 @@
 
 namespace sbtool {
 namespace {
+
+struct FitArgs {
+  std::string profile;
+  std::string H;           // a height in m, or "auto": take it from fields_json
+  std::string fields_json; // written by `sbtool fields --json`
+  std::string Rs;          // a radius in m, or "auto": the cell's, from fields_json
+  // the base z0 of the flow: "auto" (fields_json's glued bottom layer), "floor" (0) or a height in
+  // m; "" : auto with fields_json, floor without
+  std::string base;
+  double zmin_over_H = 0.1;
+  double zmax_over_H = 1.0;
+  bool absolute_sigma = false;
+  std::size_t bootstrap = 0; // resamples; 0: none
+  std::size_t block = 3;
+  std::string csv_out;
+  std::string json_out;
+};
 
 std::ofstream open_output(const std::string &path)
 {
@@ -81,8 +99,6 @@ std::pair<double, std::string> base_height(const FitArgs &args)
   return {j["base"]["height_m"].get<double>(),
           fmt::format("the top of the glued bottom layer, from {}", args.fields_json)};
 }
-
-} // namespace
 
 CLI::App *add_fit_command(CLI::App &app, FitArgs &args)
 {
@@ -180,5 +196,9 @@ int run_fit(const FitArgs &args)
   }
   return exit_ok;
 }
+
+const CommandRegistrar registrar{"fit", add_fit_command, run_fit};
+
+} // namespace
 
 } // namespace sbtool

@@ -1,6 +1,6 @@
 // `sbtool floor`: mobile grains pressed into the smooth floor, per particle snapshot of runs.
 
-#include "commands.hpp"
+#include "command_registry.hpp"
 #include "snapshot_args.hpp"
 
 #include "splitbottom/floor_squeeze.hpp"
@@ -11,10 +11,19 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <string>
+#include <vector>
 
 namespace fs = std::filesystem;
 
 namespace sbtool {
+namespace {
+
+struct FloorArgs {
+  std::vector<std::string> runs;
+  double threshold_over_radius = 0.1;
+  std::string out;
+};
 
 CLI::App *add_floor_command(CLI::App &app, FloorArgs &args)
 {
@@ -65,5 +74,9 @@ int run_floor(const FloorArgs &args)
   if (!args.out.empty()) open_output_file(args.out) << table;
   return exit_ok;
 }
+
+const CommandRegistrar registrar{"floor", add_floor_command, run_floor};
+
+} // namespace
 
 } // namespace sbtool

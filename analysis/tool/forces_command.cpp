@@ -1,4 +1,4 @@
-#include "commands.hpp"
+#include "command_registry.hpp"
 #include "snapshot_args.hpp"
 
 #include "splitbottom/band_analysis.hpp"
@@ -13,11 +13,27 @@
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
+#include <optional>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace sbtool {
 namespace {
+
+struct ForcesArgs {
+  SnapshotArgs snapshots;
+  std::string fit_json;
+  std::string profile;
+  std::optional<double> H_m, Rs_m; // with --profile
+  std::string select = "inside";
+  double bin_width = 0.1;
+  double tail_min = 1.0;
+  double threshold = 0.9;
+  std::string directions_from; // a profile CSV: the measured omega gradient, not the fitted laws
+  std::string csv_out;
+  std::string json_out;
+};
 
 splitbottom::BandGeometry band_of(const ForcesArgs &args)
 {
@@ -41,8 +57,6 @@ splitbottom::BandGeometry band_of(const ForcesArgs &args)
                                          analysis.ries.reason));
   return splitbottom::band_geometry(analysis);
 }
-
-} // namespace
 
 CLI::App *add_forces_command(CLI::App &app, ForcesArgs &args)
 {
@@ -129,5 +143,9 @@ int run_forces(const ForcesArgs &args)
   }
   return exit_ok;
 }
+
+const CommandRegistrar registrar{"forces", add_forces_command, run_forces};
+
+} // namespace
 
 } // namespace sbtool

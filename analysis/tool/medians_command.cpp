@@ -1,6 +1,6 @@
 // `sbtool medians`: samples of one measure per label (rounds of a benchmark), side by side.
 
-#include "commands.hpp"
+#include "command_registry.hpp"
 #include "number_text.hpp"
 #include "snapshot_args.hpp"
 
@@ -15,6 +15,13 @@
 #include <vector>
 
 namespace sbtool {
+namespace {
+
+struct MediansArgs {
+  std::vector<std::string> samples; // LABEL=VALUE
+  std::string reference, out;
+  std::string measure = "value";
+};
 
 CLI::App *add_medians_command(CLI::App &app, MediansArgs &args)
 {
@@ -70,5 +77,9 @@ int run_medians(const MediansArgs &args)
   if (!args.out.empty()) open_output_file(args.out) << text;
   return exit_ok;
 }
+
+const CommandRegistrar registrar{"medians", add_medians_command, run_medians};
+
+} // namespace
 
 } // namespace sbtool

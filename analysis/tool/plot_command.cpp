@@ -1,4 +1,4 @@
-#include "commands.hpp"
+#include "command_registry.hpp"
 #include "gnuplot.hpp"
 
 #include "splitbottom/band_analysis.hpp"
@@ -12,12 +12,27 @@
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace fs = std::filesystem;
 
 namespace sbtool {
 namespace {
+
+struct PlotArgs {
+  std::string profile;
+  std::string out;
+  std::string what = "bands";
+  double H_m = 0.0;
+  double Rs_m = 0.0;
+  double base_height_m = 0.0; // z0, as `fit --base`
+  double zmin_over_H = 0.1;
+  double zmax_over_H = 1.0;
+  std::string fit_json; // H, Rs, base and z/H range from `sbtool fit --json` instead
+  std::string gnuplot = "gnuplot";
+  std::string keep_dir;
+};
 
 // Writes the Rc(z) and W(z) data and fitted curves; returns the gnuplot plot commands.
 std::string write_band_plot(const PlotArgs &args, const splitbottom::Profile &profile,
@@ -118,8 +133,6 @@ std::string write_omega_plot(const PlotArgs &args, const splitbottom::Profile &p
   return s;
 }
 
-} // namespace
-
 CLI::App *add_plot_command(CLI::App &app, PlotArgs &args)
 {
   auto *cmd = app.add_subcommand(
@@ -185,5 +198,9 @@ int run_plot(const PlotArgs &given)
   }
   return exit_ok;
 }
+
+const CommandRegistrar registrar{"plot", add_plot_command, run_plot};
+
+} // namespace
 
 } // namespace sbtool

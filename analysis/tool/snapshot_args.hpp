@@ -2,19 +2,32 @@
 
 // Internal to sbtool: the options `bond` and `forces` share, and the contact set they read.
 
-#include "commands.hpp"
+#include "command_registry.hpp"
 
 #include "splitbottom/contact_law.hpp"
 #include "splitbottom/contact_sample.hpp"
 #include "splitbottom/run_info.hpp"
 #include "splitbottom/run_snapshots.hpp"
 
+#include <cstddef>
 #include <cstdint>
 #include <fstream>
+#include <optional>
 #include <string>
 #include <vector>
 
 namespace sbtool {
+
+// Options shared by `bond` and `forces`: the run folder, which snapshots, the contact law.
+struct SnapshotArgs {
+  std::string run;
+  std::optional<std::int64_t> step; // default: the last step with both dumps
+  bool all = false;                 // pool every step with both dumps
+  double skip_angle_rad = 0.0;      // with all: leave out the steps before this rotation angle
+  // the contact law comes from the run's parameters.txt; these override it (and say so)
+  std::optional<double> k1_N_per_m, kp_N_per_m, phi_f, kc_N_per_m;
+  std::size_t layers = 5;
+};
 
 void add_snapshot_options(CLI::App &cmd, SnapshotArgs &args);
 

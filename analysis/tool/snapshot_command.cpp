@@ -1,5 +1,5 @@
 #include "cell_grid.hpp"
-#include "commands.hpp"
+#include "command_registry.hpp"
 #include "gnuplot.hpp"
 
 #include "splitbottom/run_info.hpp"
@@ -9,10 +9,21 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <stdexcept>
+#include <string>
 
 namespace sbtool {
+namespace {
+
+struct SnapshotPlotArgs {
+  std::string run;
+  std::optional<std::int64_t> step; // default: the last
+  std::string out;
+  std::string gnuplot = "gnuplot";
+};
 
 namespace fs = std::filesystem;
 
@@ -89,5 +100,9 @@ unset multiplot
              n_front, fs::absolute(args.out).string());
   return exit_ok;
 }
+
+const CommandRegistrar registrar{"snapshot", add_snapshot_command, run_snapshot};
+
+} // namespace
 
 } // namespace sbtool

@@ -1,6 +1,6 @@
 // `sbtool stability`: the time-step stability map from the screen output of short shears.
 
-#include "commands.hpp"
+#include "command_registry.hpp"
 #include "snapshot_args.hpp"
 
 #include "splitbottom/stability_map.hpp"
@@ -8,8 +8,17 @@
 #include <fmt/format.h>
 
 #include <filesystem>
+#include <string>
+#include <vector>
 
 namespace sbtool {
+namespace {
+
+struct StabilityArgs {
+  std::vector<std::string> screens;
+  double blowup = 10.0;
+  std::string out;
+};
 
 CLI::App *add_stability_command(CLI::App &app, StabilityArgs &args)
 {
@@ -39,5 +48,9 @@ int run_stability(const StabilityArgs &args)
   if (!args.out.empty()) open_output_file(args.out) << table;
   return exit_ok;
 }
+
+const CommandRegistrar registrar{"stability", add_stability_command, run_stability};
+
+} // namespace
 
 } // namespace sbtool

@@ -1,15 +1,25 @@
 // `sbtool steady`: from the windows of `sbtool windows --csv`, whether each quantity of a run is
 // still drifting, where it settles, and so from which angle its windows may be averaged.
 
-#include "commands.hpp"
+#include "command_registry.hpp"
 #include "snapshot_args.hpp"
 #include "window_series.hpp"
 
 #include <fmt/format.h>
 
 #include <string>
+#include <vector>
 
 namespace sbtool {
+namespace {
+
+struct SteadyArgs {
+  std::vector<std::string> inputs; // [LABEL=]windows.csv
+  double from_rad = 0.1;
+  double resolve_sigma = 2.0;
+  double relative_tolerance = kSteadyRelativeTolerance;
+  std::string markdown_out;
+};
 
 CLI::App *add_steady_command(CLI::App &app, SteadyArgs &args)
 {
@@ -52,5 +62,9 @@ int run_steady(const SteadyArgs &args)
   if (!args.markdown_out.empty()) open_output_file(args.markdown_out) << md;
   return exit_ok;
 }
+
+const CommandRegistrar registrar{"steady", add_steady_command, run_steady};
+
+} // namespace
 
 } // namespace sbtool

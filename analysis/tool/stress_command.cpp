@@ -1,5 +1,5 @@
 #include "cell_grid.hpp"
-#include "commands.hpp"
+#include "command_registry.hpp"
 #include "gnuplot.hpp"
 #include "progress.hpp"
 #include "snapshot_args.hpp"
@@ -16,13 +16,25 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstddef>
 #include <filesystem>
 #include <fstream>
 #include <optional>
 #include <stdexcept>
+#include <string>
 
 namespace sbtool {
 namespace {
+
+struct StressArgs {
+  std::string run;
+  CellGridArgs grid;
+  double skip_angle_rad = 0.1;
+  std::size_t branch_points = 4;
+  double gravity_m_per_s2 = 9.81;
+  std::string out, json_out, plot_out;
+  std::string gnuplot = "gnuplot";
+};
 
 namespace fs = std::filesystem;
 
@@ -102,8 +114,6 @@ unset multiplot
 )",
                      gp_quote((dir / "map.dat").string()), gp_quote((dir / "layers.dat").string()));
 }
-
-} // namespace
 
 CLI::App *add_stress_command(CLI::App &app, StressArgs &args)
 {
@@ -234,5 +244,9 @@ int run_stress(const StressArgs &args)
   }
   return exit_ok;
 }
+
+const CommandRegistrar registrar{"stress", add_stress_command, run_stress};
+
+} // namespace
 
 } // namespace sbtool

@@ -1,13 +1,28 @@
-#include "commands.hpp"
+#include "command_registry.hpp"
 
 #include "splitbottom/profile_io.hpp"
 #include "splitbottom/synthetic_profile.hpp"
 
 #include <fmt/format.h>
 
+#include <cstdint>
 #include <iostream>
+#include <string>
 
 namespace sbtool {
+namespace {
+
+struct SynthArgs {
+  std::string out;
+  double A1 = 0.5, A2 = 0.5;
+  double beta = 2.52;
+  double Wtop_m = 0.0117, gamma = 0.507;
+  double H_m = 0.0365, Rs_m = 0.085;
+  double r_min_m = 0.02, r_max_m = 0.105;
+  int n_r = 44, n_z = 18;
+  double noise = 0.01;
+  std::uint64_t seed = 1;
+};
 
 CLI::App *add_synth_command(CLI::App &app, SynthArgs &args)
 {
@@ -62,5 +77,9 @@ int run_synth(const SynthArgs &a)
     splitbottom::write_profile_csv(a.out, profile, comment);
   return exit_ok;
 }
+
+const CommandRegistrar registrar{"synth", add_synth_command, run_synth};
+
+} // namespace
 
 } // namespace sbtool

@@ -1,4 +1,4 @@
-#include "commands.hpp"
+#include "command_registry.hpp"
 #include "gnuplot.hpp"
 
 #include "splitbottom/paper_table.hpp"
@@ -10,11 +10,20 @@
 #include <algorithm>
 #include <filesystem>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 namespace fs = std::filesystem;
 
 namespace sbtool {
 namespace {
+
+struct TableArgs {
+  std::vector<std::string> folders;
+  std::string markdown_out, csv_out, plot_out, force_plot_out;
+  std::string paper_csv, side_by_side_out; // the paper's Table I, and ours next to it
+  std::string gnuplot = "gnuplot";
+};
 
 // Writes the four panels of a sweep: (Rs - Rc)/d and W/d at the top against Bo (the paper's
 // Fig. 5), Rc(z)/d and W(z)/d for every kc (its Fig. 6). Returns the gnuplot commands.
@@ -275,8 +284,6 @@ std::string write_force_plot(const std::vector<splitbottom::SweepRow> &rows, con
   return s;
 }
 
-} // namespace
-
 CLI::App *add_table_command(CLI::App &app, TableArgs &args)
 {
   auto *cmd = app.add_subcommand(
@@ -296,7 +303,7 @@ CLI::App *add_table_command(CLI::App &app, TableArgs &args)
                   "<delta>/delta^p_max against p, force PDFs, <f_dir> - <f> per eigen-direction "
                   "against p, alpha and f0 against Bo, direction PDFs (.png or .svg)");
   auto *paper = cmd->add_option("--paper", args.paper_csv,
-                                "The paper's Table I as CSV (bench/paper/table1.csv): with "
+                                "The paper's Table I as CSV (studies/paper/table1.csv): with "
                                 "--side-by-side, its rows next to ours and its claims judged");
   cmd->add_option("--side-by-side", args.side_by_side_out,
                   "Write Table I side by side and the verdict on each claim (markdown)")
@@ -368,5 +375,9 @@ int run_table(const TableArgs &args)
   }
   return exit_ok;
 }
+
+const CommandRegistrar registrar{"table", add_table_command, run_table};
+
+} // namespace
 
 } // namespace sbtool

@@ -1,6 +1,6 @@
 // `sbtool thermo`: values of a LAMMPS (or LIGGGHTS) log's thermo output, for scripts.
 
-#include "commands.hpp"
+#include "command_registry.hpp"
 
 #include "splitbottom/thermo_log.hpp"
 
@@ -9,8 +9,16 @@
 
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace sbtool {
+namespace {
+
+struct ThermoArgs {
+  std::string log;
+  std::vector<std::string> columns;
+  bool max = false, neighbors = false;
+};
 
 CLI::App *add_thermo_command(CLI::App &app, ThermoArgs &args)
 {
@@ -48,5 +56,9 @@ int run_thermo(const ThermoArgs &args)
   fmt::print("{}\n", line);
   return exit_ok;
 }
+
+const CommandRegistrar registrar{"thermo", add_thermo_command, run_thermo};
+
+} // namespace
 
 } // namespace sbtool

@@ -1,6 +1,6 @@
 // `sbtool timing`: LAMMPS's loop timing of benchmark runs, side by side.
 
-#include "commands.hpp"
+#include "command_registry.hpp"
 #include "snapshot_args.hpp"
 
 #include "splitbottom/loop_timing.hpp"
@@ -9,11 +9,22 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cstddef>
 #include <map>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 namespace sbtool {
 namespace {
+
+struct TimingArgs {
+  std::vector<std::string> logs; // LABEL=FILE
+  std::string section, reference, out;
+  std::size_t run = 0;   // 0: the last run of each log
+  bool all_runs = false; // every run of each log added up (combined_runs)
+  bool breakdown = false;
+};
 
 using splitbottom::median;
 
@@ -21,8 +32,6 @@ struct Samples {
   std::vector<splitbottom::LoopTiming> runs;
   std::vector<double> core_us, wall_s;
 };
-
-} // namespace
 
 CLI::App *add_timing_command(CLI::App &app, TimingArgs &args)
 {
@@ -130,5 +139,9 @@ int run_timing(const TimingArgs &args)
   if (!args.out.empty()) open_output_file(args.out) << text;
   return exit_ok;
 }
+
+const CommandRegistrar registrar{"timing", add_timing_command, run_timing};
+
+} // namespace
 
 } // namespace sbtool

@@ -1,6 +1,5 @@
 #include "window_series.hpp"
 
-#include "commands.hpp"
 #include "number_text.hpp"
 
 #include <fmt/format.h>

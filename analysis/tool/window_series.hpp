@@ -14,6 +14,13 @@
 
 namespace sbtool {
 
+// The header line of `windows --csv`, which `windows-plot` and `steady` read back.
+inline constexpr const char *kWindowsCsvHeader =
+    "from_rad,to_rad,H_m,Rc_top_m,W_top_m,beta,gamma,overlap_over_plastic_limit,snapshots,status";
+
+// The relative tolerance of `steady` by default, and of the report `windows` ends with.
+inline constexpr double kSteadyRelativeTolerance = 0.01;
+
 // One window of rotation: the band at the top, the laws and the mean overlap, each absent when it
 // could not be measured (status says why).
 struct WindowRow {

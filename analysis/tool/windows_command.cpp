@@ -1,6 +1,6 @@
 // `sbtool windows`: a run's approach to its steady state, window by window of rotation angle.
 
-#include "commands.hpp"
+#include "command_registry.hpp"
 #include "snapshot_args.hpp"
 #include "window_series.hpp"
 
@@ -27,6 +27,14 @@
 namespace sbtool {
 namespace {
 
+struct WindowsArgs {
+  std::string run;
+  double every_rad = 0.1;
+  double zmin_over_H = 0.1;
+  double zmax_over_H = 0.9;
+  std::string csv_out;
+};
+
 // Blocks and snapshots within 1 % of a window edge count as on it (the deck rounds blocks).
 constexpr double kSlack = 0.01;
 
@@ -42,8 +50,6 @@ std::optional<double> mean_overlap_over_limit(const splitbottom::ContactSet &set
                              law, splitbottom::reduced_radius_m(c.radius1_m, c.radius2_m));
   return sum / static_cast<double>(set.contacts.size());
 }
-
-} // namespace
 
 CLI::App *add_windows_command(CLI::App &app, WindowsArgs &args)
 {
@@ -144,7 +150,7 @@ int run_windows(const WindowsArgs &args)
   // where each quantity settles, so that the averaging window is chosen by the run
   splitbottom::SteadyStateOptions steady; // as `sbtool steady`, from the second window
   steady.from_rad = args.every_rad;
-  steady.relative_tolerance = SteadyArgs{}.relative_tolerance;
+  steady.relative_tolerance = kSteadyRelativeTolerance;
   fmt::print("\n{}", steady_state_markdown(series, steady));
   if (!args.csv_out.empty()) {
     auto out = open_output_file(args.csv_out);
@@ -152,5 +158,9 @@ int run_windows(const WindowsArgs &args)
   }
   return windows.empty() ? exit_fit_failed : exit_ok;
 }
+
+const CommandRegistrar registrar{"windows", add_windows_command, run_windows};
+
+} // namespace
 
 } // namespace sbtool

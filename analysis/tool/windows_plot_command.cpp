@@ -1,7 +1,7 @@
 // `sbtool windows-plot`: the approach to the steady state of several runs in one figure, from
 // the CSV files of `sbtool windows --csv` (cheap to redraw; the windows are costly to measure).
 
-#include "commands.hpp"
+#include "command_registry.hpp"
 #include "gnuplot.hpp"
 #include "window_series.hpp"
 
@@ -17,6 +17,14 @@
 namespace fs = std::filesystem;
 
 namespace sbtool {
+namespace {
+
+struct WindowsPlotArgs {
+  std::vector<std::string> inputs; // [LABEL=]windows.csv
+  std::string out;
+  std::string gnuplot = "gnuplot";
+  std::string keep_dir;
+};
 
 CLI::App *add_windows_plot_command(CLI::App &app, WindowsPlotArgs &args)
 {
@@ -82,5 +90,9 @@ int run_windows_plot(const WindowsPlotArgs &args)
   fmt::print("wrote {}\n", fs::absolute(args.out).string());
   return exit_ok;
 }
+
+const CommandRegistrar registrar{"windows-plot", add_windows_plot_command, run_windows_plot};
+
+} // namespace
 
 } // namespace sbtool

@@ -38,7 +38,8 @@ gtest_discover_tests(splitbottom_analysis_tests)
 
 # Drives the built binary as a user would; the path comes from the build system, not from PATH.
 # The library only reads back what the binary wrote.
-add_executable(sbtool_cli_tests sbtool_cli_test.cpp sbtool_convert_test.cpp sbtool_forces_test.cpp)
+add_executable(sbtool_cli_tests sbtool_cli_test.cpp sbtool_convert_test.cpp sbtool_forces_test.cpp
+  sbtool_commands_test.cpp)
 target_link_libraries(sbtool_cli_tests
   PRIVATE splitbottom_analysis GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(sbtool_cli_tests PRIVATE
