@@ -36,8 +36,15 @@ using namespace Granular_NS;
 static constexpr int RESTART_MARKER = -20250204;
 static constexpr int RESTART_VERSION = 1;
 
-// warn when dt exceeds t_c / DT_WARN_FRACTION for the stiffest branch and lightest pair
-static constexpr double DT_WARN_FRACTION = 10.0;
+// Warn when dt exceeds t_c / DT_WARN_FRACTION for the stiffest branch and lightest pair: beyond
+// the range the sheared cell was validated stable in. The stability map
+// (bench/results/stability-tiny.txt, bench/stability.sh; docs/reproduction.md "Stability map")
+// sheared the tiny scene stably up to t_c/2 with kc = 0 and 200 N/m, and blew up at t_c/1.5 with
+// kc = 0; velocity Verlet's limit for an undamped contact is t_c/1.57. The decks' steps lie well
+// inside: the shear's validated t_c/12.5 (docs/design.md, parameters.lmp) and the fill's t_c/4.
+// Below t_c/2 a step is an accuracy choice, which the decks make and validate, not this check.
+// The walls' contacts (fix wall/gran, the stiff floor: parameters.lmp) are not seen here.
+static constexpr double DT_WARN_FRACTION = 2.0;
 
 namespace {
 
@@ -691,7 +698,8 @@ void PairGranularPlugin::report_stability()
                    kmax_min, meff, tc_min, dt / tc_min, tc_min / dt);
   if (dt > tc_min / DT_WARN_FRACTION)
     error->warning(FLERR,
-                   "Luding contact: time step {} is {:.3g} collision times (t_c = {:.6g}): "
-                   "above t_c/{:.0f} contacts are badly resolved; use about t_c/50",
-                   dt, dt / tc_min, tc_min, DT_WARN_FRACTION);
+                   "Luding contact: time step dt = {:.6g} is t_c/{:.3g} (dt/t_c = {:.3g}, "
+                   "collision time t_c = {:.6g}): above t_c/{:.0f}, the largest step at which the "
+                   "sheared cell was validated stable (the shear deck uses t_c/12.5)",
+                   dt, tc_min / dt, dt / tc_min, tc_min, DT_WARN_FRACTION);
 }

@@ -125,7 +125,16 @@ TEST(PluginLoading, TooLargeTimeStepIsReported)
   ASSERT_EQ(fine.exit_code, 0) << fine.output;
   EXPECT_TRUE(fine.contains("dt = t_c/7")) << fine.output;
   EXPECT_FALSE(fine.contains("WARNING: Luding contact")) << fine.output;
-  auto coarse = run_lmp("dt-coarse", with_dt("2e-4"));
+  // t_c/3.5: inside the validated stable range (to t_c/2), not warned about
+  auto inside = run_lmp("dt-inside", with_dt("2e-4"));
+  ASSERT_EQ(inside.exit_code, 0) << inside.output;
+  EXPECT_TRUE(inside.contains("dt = t_c/3.5")) << inside.output;
+  EXPECT_FALSE(inside.contains("WARNING: Luding contact")) << inside.output;
+  // t_c/1.4: beyond it, the warning names dt, t_c and their ratio
+  auto coarse = run_lmp("dt-coarse", with_dt("5e-4"));
   ASSERT_EQ(coarse.exit_code, 0) << coarse.output;
-  EXPECT_TRUE(coarse.contains("WARNING: Luding contact: time step 0.0002 is")) << coarse.output;
+  EXPECT_TRUE(coarse.contains("WARNING: Luding contact: time step dt = 0.0005 is t_c/1.4"))
+      << coarse.output;
+  EXPECT_TRUE(coarse.contains("collision time t_c = 0.000707")) << coarse.output;
+  EXPECT_TRUE(coarse.contains("above t_c/2")) << coarse.output;
 }
