@@ -52,6 +52,15 @@ if(TARGET ludingplugin_native)
   set_tests_properties(native_kernel_matches_generic_path PROPERTIES LABELS plugin)
 endif()
 
+# run-scene refuses a --var that is no knob of the decks and kc given twice, before anything runs
+# or is written (seconds: only its cheap modes, which run lmp on parameters.lmp at most)
+add_test(NAME run_scene_refusals
+  COMMAND ${CMAKE_COMMAND} -E env SPLITBOTTOM_BUILD_DIR=${PROJECT_BINARY_DIR}
+    LMP=${LAMMPS_EXECUTABLE} LAMMPS_PLUGIN_PATH=$<TARGET_FILE_DIR:ludingplugin>
+    ${PROJECT_SOURCE_DIR}/tests/inputs/run-scene-refusals.sh ${PROJECT_SOURCE_DIR}/inputs/run-scene
+    ${CMAKE_CURRENT_BINARY_DIR}/run-scene-refusals)
+set_tests_properties(run_scene_refusals PROPERTIES LABELS plugin TIMEOUT 120)
+
 # the tiny split-bottom scene end to end: one run (a ctest fixture, about a minute on 2 ranks),
 # then checks of its output with the analysis library
 if(SPLITBOTTOM_BUILD_ANALYSIS)
