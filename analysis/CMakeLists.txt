@@ -9,73 +9,65 @@ find_package(fmt CONFIG REQUIRED)
 find_package(nlohmann_json 3 CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 
-add_library(splitbottom_analysis STATIC
-  src/band_analysis.cpp
-  src/base_height.cpp
-  src/axisymmetric_fields.cpp
-  src/axisymmetric_kernel.cpp
-  src/band_report.cpp
-  src/block_bootstrap.cpp
-  src/bond_number.cpp
-  src/chunk_io.cpp
-  src/coarse_graining.cpp
-  src/contact_law.cpp
-  src/contact_region.cpp
-  src/contact_sample.cpp
-  src/contact_stress.cpp
-  src/dump_io.cpp
-  src/erf_profile_fit.cpp
-  src/fields_report.cpp
-  src/filling_height.cpp
-  src/floor_squeeze.cpp
-  src/height_response.cpp
-  src/force_pdf.cpp
-  src/force_report.cpp
-  src/force_statistics.cpp
-  src/fit_result.cpp
-  src/least_squares.cpp
-  src/loop_timing.cpp
-  src/measure_status.cpp
-  src/plane_balance.cpp
-  src/profile.cpp
-  src/profile_io.cpp
-  src/ries_fit.cpp
-  src/run_info.cpp
-  src/run_parameters.cpp
-  src/run_snapshots.cpp
-  src/snapshot_h5.cpp
-  src/packing_table.cpp
-  src/paper_table.cpp
-  src/stability_map.cpp
-  src/speed_accuracy.cpp
-  src/steady_state.cpp
-  src/stress_field.cpp
-  src/strain_rate_directions.cpp
-  src/sweep_table.cpp
-  src/thermo_log.cpp
-  src/synthetic_profile.cpp
-  src/unger_fit.cpp
-  src/variant_comparison.cpp
-)
-add_library(splitbottom::analysis ALIAS splitbottom_analysis)
-target_include_directories(splitbottom_analysis
-  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src
-          # the contact law's stateless kernel header (no LAMMPS includes)
-          ${PROJECT_SOURCE_DIR}/lammps-plugin)
-target_compile_features(splitbottom_analysis PUBLIC cxx_std_17)
-# GSL, HDF5, fmt and JSON stay out of the public headers, so consumers only need them at link time.
-target_link_libraries(splitbottom_analysis PRIVATE GSL::gsl fmt::fmt nlohmann_json::nlohmann_json)
+# One static library per layer, splitbottom_<layer>, in the order of layers.txt (lowest first):
+# its sources are src/<layer>/*.cpp, its public headers include/splitbottom/<layer>/, and it links
+# the layer before it, so that each sees its own and the lower layers only. Headers private to the
+# library live beside the sources (src/<layer>/*.hpp) and are included as "<layer>/name.hpp".
+file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/layers.txt SPLITBOTTOM_ANALYSIS_LAYERS REGEX "^[a-z_]+$")
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/layers.txt)
+file(GLOB _folders LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/src
+  CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*)
+foreach(folder IN LISTS _folders)
+  if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/src/${folder}
+     AND NOT folder IN_LIST SPLITBOTTOM_ANALYSIS_LAYERS)
+    message(FATAL_ERROR "analysis/src/${folder}: not a layer of analysis/layers.txt")
+  endif()
+endforeach()
+set(_below "")
+foreach(layer IN LISTS SPLITBOTTOM_ANALYSIS_LAYERS)
+  file(GLOB _sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${layer}/*.cpp)
+  add_library(splitbottom_${layer} STATIC ${_sources})
+  add_library(splitbottom::${layer} ALIAS splitbottom_${layer})
+  target_include_directories(splitbottom_${layer}
+    PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+    PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  target_compile_features(splitbottom_${layer} PUBLIC cxx_std_17)
+  target_link_libraries(splitbottom_${layer} PUBLIC ${_below})
+  if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+    target_compile_options(splitbottom_${layer} PRIVATE -Wall -Wextra -Wpedantic -Wshadow)
+  endif()
+  set(_below splitbottom_${layer})
+endforeach()
+
+# Third-party libraries per layer. GSL, HDF5, fmt and JSON stay out of the public headers, so
+# consumers only need them at link time.
+# core: least squares and the t quantile (GSL); the contact law through the plugin's stateless
+# kernel header (no LAMMPS includes)
+target_link_libraries(splitbottom_core PRIVATE GSL::gsl fmt::fmt)
+target_include_directories(splitbottom_core PRIVATE ${PROJECT_SOURCE_DIR}/lammps-plugin)
+# io: the snapshots' HDF5 file
+target_link_libraries(splitbottom_io PRIVATE fmt::fmt)
 if(TARGET HDF5::HDF5)
-  target_link_libraries(splitbottom_analysis PRIVATE HDF5::HDF5)
+  target_link_libraries(splitbottom_io PRIVATE HDF5::HDF5)
 else()
-  target_include_directories(splitbottom_analysis SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})
-  target_compile_definitions(splitbottom_analysis PRIVATE ${HDF5_DEFINITIONS})
-  target_link_libraries(splitbottom_analysis PRIVATE ${HDF5_C_LIBRARIES})
+  target_include_directories(splitbottom_io SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})
+  target_compile_definitions(splitbottom_io PRIVATE ${HDF5_DEFINITIONS})
+  target_link_libraries(splitbottom_io PRIVATE ${HDF5_C_LIBRARIES})
 endif()
-if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-  target_compile_options(splitbottom_analysis PRIVATE -Wall -Wextra -Wpedantic -Wshadow)
-endif()
+target_link_libraries(splitbottom_fields PRIVATE fmt::fmt)
+target_link_libraries(splitbottom_band PRIVATE GSL::gsl fmt::fmt)
+# contacts, reports, study: JSON written and read back (io/json_input.hpp)
+foreach(layer contacts reports study)
+  target_link_libraries(splitbottom_${layer} PRIVATE fmt::fmt nlohmann_json::nlohmann_json)
+endforeach()
+
+# The whole library, as sbtool and the tests link it: every layer.
+set(_layers ${SPLITBOTTOM_ANALYSIS_LAYERS})
+list(REVERSE _layers)
+list(TRANSFORM _layers PREPEND splitbottom_)
+add_library(splitbottom_analysis INTERFACE)
+add_library(splitbottom::analysis ALIAS splitbottom_analysis)
+target_link_libraries(splitbottom_analysis INTERFACE ${_layers})
 
 # Each tool/*_command.cpp registers its subcommand with a static object (tool/command_registry.hpp),
 # so a new command is one new file. They are compiled into the executable itself: from a static

@@ -3,7 +3,7 @@
 #include "command_registry.hpp"
 #include "gnuplot.hpp"
 
-#include "splitbottom/speed_accuracy.hpp"
+#include "splitbottom/study/speed_accuracy.hpp"
 
 #include <fmt/format.h>
 

@@ -2,9 +2,9 @@
 #include "progress.hpp"
 #include "snapshot_args.hpp"
 
-#include "splitbottom/bond_number.hpp"
-#include "splitbottom/force_report.hpp"
-#include "splitbottom/run_snapshots.hpp"
+#include "splitbottom/contacts/bond_number.hpp"
+#include "splitbottom/io/run_snapshots.hpp"
+#include "splitbottom/reports/force_report.hpp"
 
 #include <fmt/format.h>
 

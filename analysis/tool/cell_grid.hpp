@@ -5,9 +5,9 @@
 
 #include "command_registry.hpp"
 
-#include "splitbottom/coarse_graining.hpp"
-#include "splitbottom/dump_io.hpp"
-#include "splitbottom/run_info.hpp"
+#include "splitbottom/fields/coarse_graining.hpp"
+#include "splitbottom/io/dump_io.hpp"
+#include "splitbottom/io/run_info.hpp"
 
 #include <cstdint>
 #include <string>

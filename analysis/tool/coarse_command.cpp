@@ -3,10 +3,10 @@
 #include "progress.hpp"
 #include "snapshot_args.hpp"
 
-#include "splitbottom/coarse_graining.hpp"
-#include "splitbottom/profile_io.hpp"
-#include "splitbottom/run_info.hpp"
-#include "splitbottom/run_snapshots.hpp"
+#include "splitbottom/fields/coarse_graining.hpp"
+#include "splitbottom/io/profile_io.hpp"
+#include "splitbottom/io/run_info.hpp"
+#include "splitbottom/io/run_snapshots.hpp"
 
 #include <fmt/format.h>
 

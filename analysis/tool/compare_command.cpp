@@ -4,8 +4,8 @@
 #include "gnuplot.hpp"
 #include "snapshot_args.hpp"
 
-#include "splitbottom/packing_table.hpp"
-#include "splitbottom/variant_comparison.hpp"
+#include "splitbottom/study/packing_table.hpp"
+#include "splitbottom/study/variant_comparison.hpp"
 
 #include <fmt/format.h>
 

@@ -2,7 +2,7 @@
 #include "gnuplot.hpp"
 #include "snapshot_args.hpp"
 
-#include "splitbottom/contact_region.hpp"
+#include "splitbottom/contacts/contact_region.hpp"
 
 #include <fmt/format.h>
 

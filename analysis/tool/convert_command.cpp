@@ -1,10 +1,10 @@
 #include "command_registry.hpp"
 #include "progress.hpp"
 
-#include "splitbottom/dump_io.hpp"
-#include "splitbottom/run_info.hpp"
-#include "splitbottom/run_snapshots.hpp"
-#include "splitbottom/snapshot_h5.hpp"
+#include "splitbottom/io/dump_io.hpp"
+#include "splitbottom/io/run_info.hpp"
+#include "splitbottom/io/run_snapshots.hpp"
+#include "splitbottom/io/snapshot_h5.hpp"
 
 #include <fmt/format.h>
 

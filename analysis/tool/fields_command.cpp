@@ -1,11 +1,11 @@
 #include "command_registry.hpp"
 
-#include "splitbottom/axisymmetric_fields.hpp"
-#include "splitbottom/base_height.hpp"
-#include "splitbottom/chunk_io.hpp"
-#include "splitbottom/fields_report.hpp"
-#include "splitbottom/run_info.hpp"
-#include "splitbottom/run_snapshots.hpp"
+#include "splitbottom/fields/axisymmetric_fields.hpp"
+#include "splitbottom/fields/base_height.hpp"
+#include "splitbottom/io/chunk_io.hpp"
+#include "splitbottom/io/run_info.hpp"
+#include "splitbottom/io/run_snapshots.hpp"
+#include "splitbottom/reports/fields_report.hpp"
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>

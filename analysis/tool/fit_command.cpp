@@ -1,9 +1,9 @@
 #include "command_registry.hpp"
 
-#include "splitbottom/band_analysis.hpp"
-#include "splitbottom/band_report.hpp"
-#include "splitbottom/fields_report.hpp"
-#include "splitbottom/profile_io.hpp"
+#include "splitbottom/band/band_analysis.hpp"
+#include "splitbottom/io/profile_io.hpp"
+#include "splitbottom/reports/band_report.hpp"
+#include "splitbottom/reports/fields_report.hpp"
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>

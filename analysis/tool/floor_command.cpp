@@ -3,9 +3,9 @@
 #include "command_registry.hpp"
 #include "snapshot_args.hpp"
 
-#include "splitbottom/floor_squeeze.hpp"
-#include "splitbottom/run_info.hpp"
-#include "splitbottom/run_snapshots.hpp"
+#include "splitbottom/contacts/floor_squeeze.hpp"
+#include "splitbottom/io/run_info.hpp"
+#include "splitbottom/io/run_snapshots.hpp"
 
 #include <fmt/format.h>
 

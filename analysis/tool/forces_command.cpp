@@ -1,12 +1,12 @@
 #include "command_registry.hpp"
 #include "snapshot_args.hpp"
 
-#include "splitbottom/band_analysis.hpp"
-#include "splitbottom/contact_region.hpp"
-#include "splitbottom/force_report.hpp"
-#include "splitbottom/force_statistics.hpp"
-#include "splitbottom/profile_io.hpp"
-#include "splitbottom/strain_rate_directions.hpp"
+#include "splitbottom/band/band_analysis.hpp"
+#include "splitbottom/contacts/contact_region.hpp"
+#include "splitbottom/contacts/force_statistics.hpp"
+#include "splitbottom/contacts/strain_rate_directions.hpp"
+#include "splitbottom/io/profile_io.hpp"
+#include "splitbottom/reports/force_report.hpp"
 
 #include <fmt/format.h>
 

@@ -4,7 +4,7 @@
 #include "number_text.hpp"
 #include "snapshot_args.hpp"
 
-#include "splitbottom/median.hpp"
+#include "splitbottom/core/median.hpp"
 
 #include <fmt/format.h>
 

@@ -1,11 +1,11 @@
 #include "command_registry.hpp"
 #include "gnuplot.hpp"
 
-#include "splitbottom/band_analysis.hpp"
-#include "splitbottom/band_report.hpp"
-#include "splitbottom/profile_io.hpp"
-#include "splitbottom/ries_fit.hpp"
-#include "splitbottom/unger_fit.hpp"
+#include "splitbottom/band/band_analysis.hpp"
+#include "splitbottom/band/ries_fit.hpp"
+#include "splitbottom/band/unger_fit.hpp"
+#include "splitbottom/io/profile_io.hpp"
+#include "splitbottom/reports/band_report.hpp"
 
 #include <fmt/format.h>
 

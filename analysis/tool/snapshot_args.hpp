@@ -4,10 +4,10 @@
 
 #include "command_registry.hpp"
 
-#include "splitbottom/contact_law.hpp"
-#include "splitbottom/contact_sample.hpp"
-#include "splitbottom/run_info.hpp"
-#include "splitbottom/run_snapshots.hpp"
+#include "splitbottom/core/contact_law.hpp"
+#include "splitbottom/io/contact_sample.hpp"
+#include "splitbottom/io/run_info.hpp"
+#include "splitbottom/io/run_snapshots.hpp"
 
 #include <cstddef>
 #include <cstdint>

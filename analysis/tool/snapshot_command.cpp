@@ -2,8 +2,8 @@
 #include "command_registry.hpp"
 #include "gnuplot.hpp"
 
-#include "splitbottom/run_info.hpp"
-#include "splitbottom/run_snapshots.hpp"
+#include "splitbottom/io/run_info.hpp"
+#include "splitbottom/io/run_snapshots.hpp"
 
 #include <fmt/format.h>
 

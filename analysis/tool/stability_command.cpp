@@ -3,7 +3,7 @@
 #include "command_registry.hpp"
 #include "snapshot_args.hpp"
 
-#include "splitbottom/stability_map.hpp"
+#include "splitbottom/reports/stability_map.hpp"
 
 #include <fmt/format.h>
 

@@ -4,11 +4,11 @@
 #include "progress.hpp"
 #include "snapshot_args.hpp"
 
-#include "splitbottom/contact_sample.hpp"
-#include "splitbottom/plane_balance.hpp"
-#include "splitbottom/run_info.hpp"
-#include "splitbottom/run_snapshots.hpp"
-#include "splitbottom/stress_field.hpp"
+#include "splitbottom/contacts/plane_balance.hpp"
+#include "splitbottom/fields/stress_field.hpp"
+#include "splitbottom/io/contact_sample.hpp"
+#include "splitbottom/io/run_info.hpp"
+#include "splitbottom/io/run_snapshots.hpp"
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>

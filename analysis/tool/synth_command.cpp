@@ -1,7 +1,7 @@
 #include "command_registry.hpp"
 
-#include "splitbottom/profile_io.hpp"
-#include "splitbottom/synthetic_profile.hpp"
+#include "splitbottom/band/synthetic_profile.hpp"
+#include "splitbottom/io/profile_io.hpp"
 
 #include <fmt/format.h>
 

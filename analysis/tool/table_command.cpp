@@ -1,9 +1,9 @@
 #include "command_registry.hpp"
 #include "gnuplot.hpp"
 
-#include "splitbottom/paper_table.hpp"
-#include "splitbottom/profile_io.hpp"
-#include "splitbottom/sweep_table.hpp"
+#include "splitbottom/io/profile_io.hpp"
+#include "splitbottom/study/paper_table.hpp"
+#include "splitbottom/study/sweep_table.hpp"
 
 #include <fmt/format.h>
 

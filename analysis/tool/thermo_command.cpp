@@ -2,7 +2,7 @@
 
 #include "command_registry.hpp"
 
-#include "splitbottom/thermo_log.hpp"
+#include "splitbottom/io/thermo_log.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>

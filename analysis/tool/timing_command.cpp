@@ -3,8 +3,8 @@
 #include "command_registry.hpp"
 #include "snapshot_args.hpp"
 
-#include "splitbottom/loop_timing.hpp"
-#include "splitbottom/median.hpp"
+#include "splitbottom/core/median.hpp"
+#include "splitbottom/io/loop_timing.hpp"
 
 #include <fmt/format.h>
 

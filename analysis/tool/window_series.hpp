@@ -4,7 +4,7 @@
 // holds them (written and read back here: one home for the format, which `windows-plot` and
 // `steady` read), and the steady-state report of them.
 
-#include "splitbottom/steady_state.hpp"
+#include "splitbottom/band/steady_state.hpp"
 
 #include <cstddef>
 #include <optional>

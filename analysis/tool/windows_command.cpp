@@ -4,14 +4,14 @@
 #include "snapshot_args.hpp"
 #include "window_series.hpp"
 
-#include "splitbottom/axisymmetric_fields.hpp"
-#include "splitbottom/band_analysis.hpp"
-#include "splitbottom/base_height.hpp"
-#include "splitbottom/chunk_io.hpp"
-#include "splitbottom/contact_law.hpp"
-#include "splitbottom/contact_sample.hpp"
-#include "splitbottom/run_info.hpp"
-#include "splitbottom/run_snapshots.hpp"
+#include "splitbottom/band/band_analysis.hpp"
+#include "splitbottom/core/contact_law.hpp"
+#include "splitbottom/fields/axisymmetric_fields.hpp"
+#include "splitbottom/fields/base_height.hpp"
+#include "splitbottom/io/chunk_io.hpp"
+#include "splitbottom/io/contact_sample.hpp"
+#include "splitbottom/io/run_info.hpp"
+#include "splitbottom/io/run_snapshots.hpp"
 
 #include <fmt/format.h>
 

@@ -48,3 +48,10 @@ target_compile_definitions(sbtool_cli_tests PRIVATE
   SBTOOL_TEST_WORKDIR="${CMAKE_CURRENT_BINARY_DIR}/sbtool_cli_work")
 add_dependencies(sbtool_cli_tests sbtool)
 gtest_discover_tests(sbtool_cli_tests)
+
+# The library's layers (analysis/layers.txt): no file of a layer includes a header of a higher one;
+# and the check itself refuses made-up trees that break the rule.
+add_test(NAME analysis_layers COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layers-check.sh
+  ${PROJECT_SOURCE_DIR}/analysis)
+add_test(NAME analysis_layers_self_test COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layers-check.sh
+  --self-test ${CMAKE_CURRENT_BINARY_DIR}/layers_check_work)

@@ -1,6 +1,6 @@
-#include "splitbottom/axisymmetric_fields.hpp"
-#include "splitbottom/fields_report.hpp"
-#include "splitbottom/profile_io.hpp"
+#include "splitbottom/fields/axisymmetric_fields.hpp"
+#include "splitbottom/io/profile_io.hpp"
+#include "splitbottom/reports/fields_report.hpp"
 
 #include "chunk_file_support.hpp"
 

@@ -1,6 +1,6 @@
-#include "splitbottom/band_analysis.hpp"
-#include "splitbottom/band_report.hpp"
-#include "splitbottom/synthetic_profile.hpp"
+#include "splitbottom/band/band_analysis.hpp"
+#include "splitbottom/band/synthetic_profile.hpp"
+#include "splitbottom/reports/band_report.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>

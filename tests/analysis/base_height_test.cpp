@@ -1,9 +1,9 @@
 // The base of the flow (the top of the glued bottom layer) and the band laws measured from it.
 
-#include "splitbottom/band_analysis.hpp"
-#include "splitbottom/base_height.hpp"
-#include "splitbottom/run_parameters.hpp"
-#include "splitbottom/synthetic_profile.hpp"
+#include "splitbottom/band/band_analysis.hpp"
+#include "splitbottom/band/synthetic_profile.hpp"
+#include "splitbottom/fields/base_height.hpp"
+#include "splitbottom/io/run_parameters.hpp"
 
 #include "dump_file_support.hpp"
 

@@ -1,8 +1,8 @@
 // The block bootstrap against the covariance errors: the same for independent noise, larger
 // when neighbouring heights share their noise.
 
-#include "splitbottom/block_bootstrap.hpp"
-#include "splitbottom/unger_fit.hpp"
+#include "splitbottom/band/block_bootstrap.hpp"
+#include "splitbottom/band/unger_fit.hpp"
 
 #include "test_expectations.hpp"
 

@@ -2,8 +2,8 @@
 
 #include "contact_test_support.hpp"
 
-#include "splitbottom/bond_number.hpp"
-#include "splitbottom/contact_law.hpp"
+#include "splitbottom/contacts/bond_number.hpp"
+#include "splitbottom/core/contact_law.hpp"
 
 #include <gtest/gtest.h>
 

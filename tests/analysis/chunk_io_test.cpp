@@ -1,4 +1,4 @@
-#include "splitbottom/chunk_io.hpp"
+#include "splitbottom/io/chunk_io.hpp"
 
 #include "chunk_file_support.hpp"
 

@@ -1,7 +1,7 @@
 // Coarse-graining against closed forms: a uniform packing has its density everywhere (near the
 // axis and the walls too), a rigid rotation its angular velocity exactly, the mass is kept.
 
-#include "splitbottom/coarse_graining.hpp"
+#include "splitbottom/fields/coarse_graining.hpp"
 
 #include "test_expectations.hpp"
 

@@ -3,7 +3,7 @@
 // Synthetic contact sets for the force-statistics and Bond-number tests: contacts placed and
 // loaded by hand, without going through dumps.
 
-#include "splitbottom/contact_sample.hpp"
+#include "splitbottom/io/contact_sample.hpp"
 
 #include <array>
 #include <cmath>

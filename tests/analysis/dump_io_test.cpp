@@ -1,4 +1,4 @@
-#include "splitbottom/dump_io.hpp"
+#include "splitbottom/io/dump_io.hpp"
 
 #include "dump_file_support.hpp"
 

@@ -1,4 +1,4 @@
-#include "splitbottom/erf_profile_fit.hpp"
+#include "splitbottom/band/erf_profile_fit.hpp"
 
 #include "test_support.hpp"
 

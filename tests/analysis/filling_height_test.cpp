@@ -1,4 +1,4 @@
-#include "splitbottom/filling_height.hpp"
+#include "splitbottom/fields/filling_height.hpp"
 
 #include <gtest/gtest.h>
 

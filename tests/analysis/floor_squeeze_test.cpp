@@ -1,6 +1,6 @@
 // Grains pressed into the floor: counted by depth against the threshold, mobile grains only.
 
-#include "splitbottom/floor_squeeze.hpp"
+#include "splitbottom/contacts/floor_squeeze.hpp"
 
 #include <gtest/gtest.h>
 

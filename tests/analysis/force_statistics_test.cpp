@@ -4,11 +4,11 @@
 #include "contact_test_support.hpp"
 #include "test_support.hpp"
 
-#include "splitbottom/contact_region.hpp"
-#include "splitbottom/contact_stress.hpp"
-#include "splitbottom/force_pdf.hpp"
-#include "splitbottom/force_statistics.hpp"
-#include "splitbottom/strain_rate_directions.hpp"
+#include "splitbottom/contacts/contact_region.hpp"
+#include "splitbottom/contacts/contact_stress.hpp"
+#include "splitbottom/contacts/force_pdf.hpp"
+#include "splitbottom/contacts/force_statistics.hpp"
+#include "splitbottom/contacts/strain_rate_directions.hpp"
 
 #include <gtest/gtest.h>
 

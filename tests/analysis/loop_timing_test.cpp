@@ -1,6 +1,6 @@
 // LAMMPS's loop timing read back from a log: the Loop time line and the section breakdown.
 
-#include "splitbottom/loop_timing.hpp"
+#include "splitbottom/io/loop_timing.hpp"
 
 #include "test_expectations.hpp"
 

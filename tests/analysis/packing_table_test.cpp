@@ -1,7 +1,7 @@
 // Table I over packings: the columns' scatter between packings, the effect of cohesion paired
 // within each packing, and the claims judged on made-up packings whose answers are known.
 
-#include "splitbottom/packing_table.hpp"
+#include "splitbottom/study/packing_table.hpp"
 
 #include "test_expectations.hpp"
 

@@ -1,7 +1,7 @@
 // The paper's Table I read back, set next to a sweep, and its claims judged on made-up sweeps
 // whose answers are known.
 
-#include "splitbottom/paper_table.hpp"
+#include "splitbottom/study/paper_table.hpp"
 
 #include "test_expectations.hpp"
 

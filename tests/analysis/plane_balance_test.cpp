@@ -1,4 +1,4 @@
-#include "splitbottom/plane_balance.hpp"
+#include "splitbottom/contacts/plane_balance.hpp"
 
 #include <gtest/gtest.h>
 

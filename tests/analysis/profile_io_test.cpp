@@ -1,4 +1,4 @@
-#include "splitbottom/profile_io.hpp"
+#include "splitbottom/io/profile_io.hpp"
 
 #include "test_expectations.hpp"
 

@@ -1,4 +1,4 @@
-#include "splitbottom/ries_fit.hpp"
+#include "splitbottom/band/ries_fit.hpp"
 
 #include "test_support.hpp"
 

@@ -1,4 +1,4 @@
-#include "splitbottom/run_info.hpp"
+#include "splitbottom/io/run_info.hpp"
 
 #include "dump_file_support.hpp"
 

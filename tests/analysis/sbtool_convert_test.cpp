@@ -4,9 +4,9 @@
 #include "dump_file_support.hpp"
 #include "sbtool_cli_support.hpp"
 
-#include "splitbottom/dump_io.hpp"
-#include "splitbottom/run_info.hpp"
-#include "splitbottom/snapshot_h5.hpp"
+#include "splitbottom/io/dump_io.hpp"
+#include "splitbottom/io/run_info.hpp"
+#include "splitbottom/io/snapshot_h5.hpp"
 
 #include "test_expectations.hpp"
 

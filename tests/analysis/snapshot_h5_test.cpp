@@ -1,6 +1,6 @@
-#include "splitbottom/snapshot_h5.hpp"
+#include "splitbottom/io/snapshot_h5.hpp"
 
-#include "splitbottom/run_snapshots.hpp"
+#include "splitbottom/io/run_snapshots.hpp"
 
 #include "dump_file_support.hpp"
 

@@ -1,7 +1,7 @@
 // Cost against accuracy: the cost of the run an analysis needed, and the differences from the
 // reference with the cheapest variant within the tolerance.
 
-#include "splitbottom/speed_accuracy.hpp"
+#include "splitbottom/study/speed_accuracy.hpp"
 
 #include "test_expectations.hpp"
 

@@ -1,7 +1,7 @@
 // The thermo output read back from a screen file, and the stability map judged from it.
 
-#include "splitbottom/stability_map.hpp"
-#include "splitbottom/thermo_log.hpp"
+#include "splitbottom/io/thermo_log.hpp"
+#include "splitbottom/reports/stability_map.hpp"
 
 #include "test_expectations.hpp"
 

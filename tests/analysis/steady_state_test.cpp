@@ -1,4 +1,4 @@
-#include "splitbottom/steady_state.hpp"
+#include "splitbottom/band/steady_state.hpp"
 
 #include "test_support.hpp"
 

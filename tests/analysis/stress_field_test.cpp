@@ -2,8 +2,8 @@
 // fluctuations are known, the contact stress integrated over the cell against contact_stress's
 // sum f (x) l / V, and the projection on the cylindrical basis.
 
-#include "splitbottom/contact_stress.hpp"
-#include "splitbottom/stress_field.hpp"
+#include "splitbottom/contacts/contact_stress.hpp"
+#include "splitbottom/fields/stress_field.hpp"
 
 #include "contact_test_support.hpp"
 #include "test_expectations.hpp"

@@ -1,7 +1,7 @@
 // The sweep table reads back what `sbtool fit`, `bond` and `forces` and inputs/run-scene wrote.
 
-#include "splitbottom/sweep_table.hpp"
-#include "splitbottom/variant_comparison.hpp"
+#include "splitbottom/study/sweep_table.hpp"
+#include "splitbottom/study/variant_comparison.hpp"
 
 #include "dump_file_support.hpp"
 #include "test_expectations.hpp"

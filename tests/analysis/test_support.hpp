@@ -2,9 +2,9 @@
 
 // Shared helpers for the analysis tests: synthetic data with known parameters and seeded noise.
 
-#include "splitbottom/erf_profile_fit.hpp"
-#include "splitbottom/fit_result.hpp"
-#include "splitbottom/samples.hpp"
+#include "splitbottom/band/erf_profile_fit.hpp"
+#include "splitbottom/core/fit_result.hpp"
+#include "splitbottom/core/samples.hpp"
 
 #include <gtest/gtest.h>
 

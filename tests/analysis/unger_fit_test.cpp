@@ -1,4 +1,4 @@
-#include "splitbottom/unger_fit.hpp"
+#include "splitbottom/band/unger_fit.hpp"
 
 #include "test_support.hpp"
 
