@@ -15,3 +15,15 @@ add_test(NAME studies_manifests
 add_test(NAME studies_tables_regenerate
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tables-regenerate.sh ${CMAKE_CURRENT_BINARY_DIR}/tables_work)
 set_tests_properties(studies_tables_regenerate PROPERTIES ENVIRONMENT "SBTOOL=$<TARGET_FILE:sbtool>")
+
+# A tiny study end to end (the tiny scene, two reference packings and two variants, about two
+# minutes on one core): the driver fills, runs, analyses, links and tabulates, and a second call
+# runs and analyses nothing.
+if(SPLITBOTTOM_BUILD_PLUGIN AND TARGET ludingplugin)
+  add_test(NAME studies_tiny_study
+    COMMAND ${CMAKE_COMMAND} -E env SPLITBOTTOM_BUILD_DIR=${PROJECT_BINARY_DIR}
+      LMP=${LAMMPS_EXECUTABLE} SBTOOL=$<TARGET_FILE:sbtool>
+      LAMMPS_PLUGIN_PATH=$<TARGET_FILE_DIR:ludingplugin>
+      ${CMAKE_CURRENT_SOURCE_DIR}/tiny-study.sh ${CMAKE_CURRENT_BINARY_DIR}/tiny_study)
+  set_tests_properties(studies_tiny_study PROPERTIES LABELS plugin TIMEOUT 900)
+endif()
