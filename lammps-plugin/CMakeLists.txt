@@ -8,6 +8,7 @@ set(LUDING_PLUGIN_SOURCES
   granular_model_plugin.cpp
   pair_granular_plugin.cpp
   fix_wall_gran_plugin.cpp
+  fix_sector_periodic.cpp
   luding_collision_time.cpp)
 
 # The plugin built for one CPU (-march=native, x86-64-v3, ...): the compiler then fuses

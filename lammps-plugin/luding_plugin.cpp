@@ -8,6 +8,7 @@
 
 #include "lammpsplugin.h"
 
+#include "fix_sector_periodic.h"
 #include "fix_wall_gran_plugin.h"
 #include "luding_collision_time.h"
 #include "pair_granular_plugin.h"
@@ -28,6 +29,11 @@ static Command *collision_time_creator(LAMMPS *lmp)
 static Fix *fix_wall_gran_creator(LAMMPS *lmp, int narg, char **arg)
 {
   return new FixWallGranPlugin(lmp, narg, arg);
+}
+
+static Fix *fix_sector_periodic_creator(LAMMPS *lmp, int narg, char **arg)
+{
+  return new FixSectorPeriodic(lmp, narg, arg);
 }
 
 static Fix *fix_wall_gran_region_creator(LAMMPS *lmp, int narg, char **arg)
@@ -58,6 +64,12 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   plugin.name = "wall/gran/region";
   plugin.info = "fix wall/gran/region, rejecting plugin normal models with advice v0.1";
   plugin.creator.v2 = (lammpsplugin_factory2 *) &fix_wall_gran_region_creator;
+  (*register_plugin)(&plugin, lmp);
+
+  plugin.name = "sector/periodic";
+  plugin.info =
+      "angular periodic boundaries: the sector 2 pi / N about z, faces glued by rotation v0.1";
+  plugin.creator.v2 = (lammpsplugin_factory2 *) &fix_sector_periodic_creator;
   (*register_plugin)(&plugin, lmp);
 
   plugin.style = "command";

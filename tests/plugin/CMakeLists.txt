@@ -61,6 +61,15 @@ add_test(NAME run_scene_refusals
     ${CMAKE_CURRENT_BINARY_DIR}/run-scene-refusals)
 set_tests_properties(run_scene_refusals PROPERTIES LABELS plugin TIMEOUT 120)
 
+# fix sector/periodic, the angular periodic faces: a pair across a face against the same pair away
+# from them, a contact turned through a face, a gas's Lz and energy, a restart, 1 and 2 ranks,
+# bad input (seconds)
+add_test(NAME sector_periodic
+  COMMAND ${CMAKE_COMMAND} -E env SPLITBOTTOM_BUILD_DIR=${PROJECT_BINARY_DIR}
+    LMP=${LAMMPS_EXECUTABLE} LAMMPS_PLUGIN_PATH=$<TARGET_FILE_DIR:ludingplugin>
+    ${CMAKE_CURRENT_SOURCE_DIR}/sector/sector-checks.sh ${CMAKE_CURRENT_BINARY_DIR}/sector-checks)
+set_tests_properties(sector_periodic PROPERTIES LABELS plugin TIMEOUT 300)
+
 # the tiny split-bottom scene end to end: one run (a ctest fixture, about a minute on 2 ranks),
 # then checks of its output with the analysis library
 if(SPLITBOTTOM_BUILD_ANALYSIS)
