@@ -2,13 +2,13 @@
 // and the decks' checks of bad knobs.
 #include "lmp_process.hpp"
 
-#include <splitbottom/axisymmetric_fields.hpp>
-#include <splitbottom/chunk_io.hpp>
-#include <splitbottom/contact_sample.hpp>
-#include <splitbottom/plane_balance.hpp>
-#include <splitbottom/run_info.hpp>
-#include <splitbottom/run_snapshots.hpp>
-#include <splitbottom/stress_field.hpp>
+#include <splitbottom/contacts/plane_balance.hpp>
+#include <splitbottom/fields/axisymmetric_fields.hpp>
+#include <splitbottom/fields/stress_field.hpp>
+#include <splitbottom/io/chunk_io.hpp>
+#include <splitbottom/io/contact_sample.hpp>
+#include <splitbottom/io/run_info.hpp>
+#include <splitbottom/io/run_snapshots.hpp>
 
 #include <gtest/gtest.h>
 

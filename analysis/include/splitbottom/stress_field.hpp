@@ -1,4 +1,0 @@
-#pragma once
-
-// Old path, kept until tests/plugin/test_tiny_scene.cpp includes the layer's path instead.
-#include "splitbottom/fields/stress_field.hpp"
