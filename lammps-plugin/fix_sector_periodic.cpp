@@ -316,6 +316,9 @@ void FixSectorPeriodic::build_images()
     atom->tag[j] = static_cast<tagint>(b[13]);
   }
   atom->nghost += nimage;
+  // the map knows the images too, as it knows periodic images (an owned atom or an earlier ghost
+  // keeps its tag's entry); a map array sized to the tags present so far grows for theirs
+  if (atom->map_style != Atom::MAP_NONE) atom->map_set();
   // the motion, from the same data
   const std::vector<double> full = recvbuf;
   recvbuf.resize(static_cast<size_t>(total) * kMotion + 1);

@@ -7,7 +7,7 @@ PACKAGES=(
   openmpi-bin libopenmpi-dev libhdf5-dev
   libgtest-dev libgmock-dev
   libgsl-dev libcli11-dev libfmt-dev nlohmann-json3-dev
-  gnuplot-nox clang-format
+  gnuplot-nox clang-format python3
 )
 
 missing=()

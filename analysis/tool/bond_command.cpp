@@ -185,6 +185,7 @@ int run_bond(const BondArgs &args)
     region.z_max_m = H * static_cast<double>(i + 1) / static_cast<double>(n);
     region.r_min_m = run.info.cell.inner_radius_m;
     region.r_max_m = run.info.cell.outer_radius_m;
+    region.sectors = run.info.cell.sectors;
     local.push_back(splitbottom::local_bond_number(run.set, region, local_options));
   }
 

@@ -60,6 +60,7 @@ splitbottom::CoarseGrainOptions cell_grid(const splitbottom::RunInfo &info,
   splitbottom::CoarseGrainOptions o;
   o.r_min_m = info.cell.inner_radius_m;
   o.r_max_m = info.cell.outer_radius_m;
+  o.sectors = info.cell.sectors;
   o.z_min_m = 0.0;
   const double bin = args.bin_radii * a;
   o.n_r = static_cast<std::size_t>(std::max(1.0, std::round((o.r_max_m - o.r_min_m) / bin)));

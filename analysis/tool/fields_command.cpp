@@ -152,6 +152,9 @@ int run_fields(const FieldsArgs &args)
   options.min_blocks = args.min_blocks;
   options.columns.r = args.r_column;
   options.columns.z = args.z_column;
+  // a sector's bins hold 1 / sectors of the annuli fix ave/chunk divides by
+  if (!args.run.empty() && std::filesystem::exists(std::filesystem::path(args.run) / "scene.env"))
+    options.sectors = splitbottom::read_run_info(args.run).cell.sectors;
   const auto fields = splitbottom::average_fields(file, options);
 
   // the base of the flow, from the glued grains of the run's first particle snapshot; a run
@@ -180,7 +183,8 @@ int run_fields(const FieldsArgs &args)
       j["cell"] = {{"inner_radius_m", cell.inner_radius_m},
                    {"split_radius_m", cell.split_radius_m},
                    {"outer_radius_m", cell.outer_radius_m},
-                   {"nominal_filling_height_m", cell.nominal_filling_height_m}};
+                   {"nominal_filling_height_m", cell.nominal_filling_height_m},
+                   {"sectors", cell.sectors}};
     }
     if (base)
       j["base"] = {{"height_m", base->height_m},

@@ -117,6 +117,7 @@ int run_forces(const ForcesArgs &args)
     region.z_max_m = z0 + depth * static_cast<double>(i + 1) / static_cast<double>(n);
     region.r_min_m = run.info.cell.inner_radius_m;
     region.r_max_m = run.info.cell.outer_radius_m;
+    region.sectors = run.info.cell.sectors;
     region.side = side;
     region.band = band;
     regions.push_back(splitbottom::force_statistics(run.set, region, options, &gradient));

@@ -99,6 +99,39 @@ TEST(RunParameters, ReadsTheDecksParameterFile)
   EXPECT_EQ(p.label(), "kp500 viscous luding/fn");
 }
 
+constexpr double kPi = 3.14159265358979323846;
+
+TEST(RunParameters, ReadsTheSectorsOfTheCell)
+{
+  const std::string ring = test::run_parameters_text(50, 0.5, 1e-4, 6000, 500);
+  {
+    std::istringstream in(ring); // runs made before the decks had sectors: the whole ring
+    EXPECT_EQ(parse_run_parameters(in, "parameters.txt").cell.sectors, 1);
+  }
+  const auto at = ring.find("cell.scale=");
+  ASSERT_NE(at, std::string::npos);
+  auto with = [&](const std::string &line) {
+    std::string text = ring;
+    text.insert(at, line);
+    return text;
+  };
+  {
+    std::istringstream in(with("cell.sectors=4\n"));
+    const auto p = parse_run_parameters(in, "parameters.txt");
+    EXPECT_EQ(p.cell.sectors, 4);
+    EXPECT_NEAR(p.cell.azimuth_rad(), 0.5 * kPi, 1e-15);
+  }
+  for (const char *bad : {"cell.sectors=0\n", "cell.sectors=two\n"}) {
+    std::istringstream in(with(bad));
+    try {
+      parse_run_parameters(in, "run/parameters.txt");
+      ADD_FAILURE() << bad << " was accepted";
+    } catch (const std::runtime_error &e) {
+      EXPECT_NE(std::string(e.what()).find("cell.sectors"), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST(RunParameters, NamesTheBadEntry)
 {
   const std::string good = test::run_parameters_text(50, 0.5, 1e-4, 6000, 500);

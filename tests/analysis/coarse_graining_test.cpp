@@ -102,6 +102,50 @@ TEST(CoarseGraining, UniformDensityInTheRing)
   }
 }
 
+// A quarter of the ring (the grains at 0 <= phi < pi/2) in a cell of sectors = 4 has the ring's
+// density; taken for the whole ring, a quarter of it.
+TEST(CoarseGraining, ASectorHasTheDensityOfTheRing)
+{
+  const double Ri = 0.0147, Ro = 0.055, H = 0.018, w = 1.1e-3;
+  const auto ring = uniform_rings(Ri, Ro, 3000, H, 80);
+  const double rho0 = uniform_density(Ri, Ro, H, ring.size());
+  ParticleFrame quarter;
+  for (std::size_t i = 0; i < ring.size(); ++i) {
+    if (!(ring.x_m[i] > 0.0 && ring.y_m[i] >= 0.0)) continue;
+    quarter.id.push_back(ring.id[i]);
+    quarter.type.push_back(ring.type[i]);
+    quarter.radius_m.push_back(ring.radius_m[i]);
+    quarter.mass_kg.push_back(ring.mass_kg[i]);
+    quarter.x_m.push_back(ring.x_m[i]);
+    quarter.y_m.push_back(ring.y_m[i]);
+    quarter.z_m.push_back(ring.z_m[i]);
+    quarter.vx_m_per_s.push_back(0.0);
+    quarter.vy_m_per_s.push_back(0.0);
+    quarter.vz_m_per_s.push_back(0.0);
+    quarter.omegax_rad_per_s.push_back(0.0);
+    quarter.omegay_rad_per_s.push_back(0.0);
+    quarter.omegaz_rad_per_s.push_back(0.0);
+  }
+  for (double w_m : {w, 0.0}) { // the kernel and plain bins
+    auto o = grid(Ri, Ro, H, 18, 8, w_m);
+    o.sectors = 4;
+    const auto field = coarse_grain({quarter}, o);
+    o.sectors = 1;
+    const auto as_ring = coarse_grain({quarter}, o);
+    for (std::size_t iz = 1; iz + 1 < 8; ++iz)
+      for (std::size_t ir = 0; ir < 18; ++ir) {
+        const auto c = field.index(ir, iz);
+        // a quarter of the golden-angle azimuths: the share of each cell to a few per cent
+        EXPECT_NEAR(field.density_kg_per_m3[c] / rho0, 1.0, 0.06)
+            << "w = " << w_m << ", cell " << c;
+        EXPECT_NEAR(as_ring.density_kg_per_m3[c] / field.density_kg_per_m3[c], 0.25, 1e-12);
+      }
+  }
+  auto bad = grid(Ri, Ro, H, 18, 8, w);
+  bad.sectors = 0;
+  EXPECT_THROW(coarse_grain({quarter}, bad), std::invalid_argument);
+}
+
 TEST(CoarseGraining, PlainBinningIsMassOverVolume)
 {
   const double Ri = 0.0147, Ro = 0.055, H = 0.018;

@@ -335,6 +335,14 @@ TEST(ContactRegion, InsideAndOutsideTheBand)
   region.side = BandSide::outside;
   EXPECT_NEAR(in + region.volume_m3(), all.volume_m3(), 1e-12);
   EXPECT_NEAR(all.volume_m3(), kPi * (0.11 * 0.11 - 0.0147 * 0.0147) * 0.01, 1e-15);
+  // a quarter cell holds a quarter of each layer, in the band and outside it
+  ContactRegion quarter = all;
+  quarter.sectors = 4;
+  EXPECT_NEAR(quarter.volume_m3(), 0.25 * all.volume_m3(), 1e-16);
+  region.sectors = 4;
+  EXPECT_NEAR(region.volume_m3(), 0.25 * (all.volume_m3() - in), 1e-16);
+  quarter.sectors = 0;
+  EXPECT_THROW(quarter.validate(), std::invalid_argument);
   EXPECT_THROW((ContactRegion{0.01, 0.02, 0.0147, 0.11, BandSide::inside, {}}.validate()),
                std::invalid_argument);
 }

@@ -70,6 +70,17 @@ add_test(NAME sector_periodic
     ${CMAKE_CURRENT_SOURCE_DIR}/sector/sector-checks.sh ${CMAKE_CURRENT_BINARY_DIR}/sector-checks)
 set_tests_properties(sector_periodic PROPERTIES LABELS plugin TIMEOUT 300)
 
+# the decks' sector cell (--var sectors=4) at half scale: refusals, the fill and shear, the
+# analysis reading it (about a minute on one rank)
+if(SPLITBOTTOM_BUILD_ANALYSIS)
+  add_test(NAME sector_scene
+    COMMAND ${CMAKE_COMMAND} -E env SPLITBOTTOM_BUILD_DIR=${PROJECT_BINARY_DIR}
+      LMP=${LAMMPS_EXECUTABLE} SBTOOL=$<TARGET_FILE:sbtool> LAMMPS_PLUGIN_PATH=$<TARGET_FILE_DIR:ludingplugin>
+      ${PROJECT_SOURCE_DIR}/tests/inputs/sector-scene.sh ${PROJECT_SOURCE_DIR}/inputs/run-scene
+      ${CMAKE_CURRENT_BINARY_DIR}/sector-scene)
+  set_tests_properties(sector_scene PROPERTIES LABELS plugin TIMEOUT 600)
+endif()
+
 # the tiny split-bottom scene end to end: one run (a ctest fixture, about a minute on 2 ranks),
 # then checks of its output with the analysis library
 if(SPLITBOTTOM_BUILD_ANALYSIS)

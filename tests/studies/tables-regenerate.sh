@@ -8,6 +8,7 @@ rm -rf "$work" && mkdir -p "$work"
 status=0 n=0
 for manifest in "$root"/studies/*/study.txt; do
   dir=$(dirname "$manifest") study=$(basename "$(dirname "$manifest")")
+  [[ -d $dir/results ]] || continue # a study not run yet has no tables to make again
   "$root/studies/run-study" "$study" --tabulate-only --tables-to "$work/$study" >"$work/$study.log" 2>&1 ||
     { cat "$work/$study.log" >&2; echo "run-study $study --tabulate-only failed" >&2; status=1; continue; }
   # the text tables (figures depend on gnuplot's version and are only checked to exist)

@@ -133,6 +133,8 @@ void ContactRegion::validate() const
   if (side != BandSide::all && !band)
     throw std::invalid_argument(
         fmt::format("region: '{}' the band needs the band geometry", to_string(side)));
+  if (sectors < 1)
+    throw std::invalid_argument(fmt::format("region: sectors = {} must be >= 1", sectors));
 }
 
 bool ContactRegion::contains(double r_m, double z_m) const
@@ -148,7 +150,8 @@ bool ContactRegion::contains(double r_m, double z_m) const
 
 double ContactRegion::volume_m3(std::size_t slices) const
 {
-  const double pi = std::acos(-1.0);
+  // a sector holds 1 / sectors of each annulus
+  const double pi = std::acos(-1.0) / static_cast<double>(sectors);
   auto ring = [&](double lo, double hi) {
     lo = std::max(lo, r_min_m), hi = std::min(hi, r_max_m);
     return hi > lo ? pi * (hi * hi - lo * lo) : 0.0;

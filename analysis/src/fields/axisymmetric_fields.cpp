@@ -187,7 +187,7 @@ AxisymmetricFields average_fields(const ChunkFile &file, const FieldOptions &o)
     bin.v_phi_m_per_s = s.momentum / s.mass;
     bin.omega = omega[i];
     bin.omega_sigma = std::sqrt(n / (n - 1.0) * scatter[i]) / s.mass;
-    bin.density_kg_per_m3 = s.density / static_cast<double>(n_used);
+    bin.density_kg_per_m3 = o.sectors * s.density / static_cast<double>(n_used);
     bin.mean_count = s.count / static_cast<double>(n_used);
     bin.n_blocks = s.occupied;
     f.bins.push_back(bin);
@@ -218,7 +218,7 @@ AxisymmetricFields average_fields(const ChunkFile &file, const FieldOptions &o)
       layer_mass = layer_volume = 0.0;
     }
     const double r = reference.value(i, c_r);
-    layer_mass += r * sums[i].density / static_cast<double>(n_used);
+    layer_mass += o.sectors * r * sums[i].density / static_cast<double>(n_used);
     layer_volume += r;
   }
   close_layer();

@@ -265,8 +265,11 @@ std::vector<std::vector<double>> AxisymmetricKernel::take()
     const double hr = o_.cell_r_m();
     const double r1 = o_.r_min_m + static_cast<double>(ir) * hr, r2 = r1 + hr;
     // the torus through the cell centre (kernel), or the bin's volume (plain bins)
-    const double scale = mode_ == Mode::binned ? 1.0 / (kPi * (r2 * r2 - r1 * r1) * o_.cell_z_m())
-                                               : 1.0 / (2.0 * kPi * 0.5 * (r1 + r2));
+    // (a sector holds 1 / sectors of either)
+    const double share = 1.0 / static_cast<double>(o_.sectors);
+    const double scale = mode_ == Mode::binned
+                             ? 1.0 / (share * kPi * (r2 * r2 - r1 * r1) * o_.cell_z_m())
+                             : 1.0 / (share * 2.0 * kPi * 0.5 * (r1 + r2));
     for (std::size_t iz = 0; iz < nz; ++iz) {
       const std::size_t c = ir + nr * iz;
       for (std::size_t f = 0; f < F; ++f) fields[f][c] = out_[c * F + f] * scale;

@@ -18,6 +18,7 @@ void validate(const CoarseGrainOptions &o)
   if (!(o.z_max_m > o.z_min_m))
     bad(fmt::format("z range [{}, {}] m is empty", o.z_min_m, o.z_max_m));
   if (o.n_r == 0 || o.n_z == 0) bad(fmt::format("{} x {} cells", o.n_r, o.n_z));
+  if (o.sectors < 1) bad(fmt::format("sectors = {} must be >= 1", o.sectors));
   if (!(o.width_m >= 0.0) || !std::isfinite(o.width_m))
     bad(fmt::format("width = {} m must be >= 0", o.width_m));
   if (o.width_m > 0.0 && !(o.cutoff > 0.0))

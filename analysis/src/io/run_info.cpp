@@ -52,7 +52,7 @@ bool operator==(const CellGeometry &a, const CellGeometry &b)
 {
   return a.inner_radius_m == b.inner_radius_m && a.split_radius_m == b.split_radius_m &&
          a.outer_radius_m == b.outer_radius_m &&
-         a.nominal_filling_height_m == b.nominal_filling_height_m;
+         a.nominal_filling_height_m == b.nominal_filling_height_m && a.sectors == b.sectors;
 }
 
 CellGeometry scaled_cell(double scale, double H0_m)
@@ -273,6 +273,7 @@ RunInfo read_run_info(const fs::path &run_folder)
   auto run = make_run_info(run_folder.string(), env, shear);
   run.parameters = find_run_parameters(run_folder);
   if (const auto &p = run.parameters) {
+    run.cell.sectors = p->cell.sectors;
     auto check = [&](const char *what, double in_file, double in_shear) {
       if (!same_value(in_file, in_shear))
         throw std::runtime_error(fmt::format("{}: {} = {} contradicts {} ({}): files of two "

@@ -50,6 +50,10 @@ class Reader {
     if (!v || *v < 0) fail(fmt::format("{}.{} = '{}' is not a count", section, key, excerpt(t)));
     return *v;
   }
+  bool has(const char *section, const char *key) const
+  {
+    return env_.find(fmt::format("{}.{}", section, key)).has_value();
+  }
   [[noreturn]] void fail(const std::string &problem) const
   {
     throw std::runtime_error(fmt::format("{}: {}", env_.source, problem));
@@ -119,6 +123,12 @@ RunParameters parse_run_parameters(std::istream &in, const std::string &source)
   p.cell.split_radius_m = r.positive("cell", "split_radius_m");
   p.cell.outer_radius_m = r.positive("cell", "outer_radius_m");
   p.cell.nominal_filling_height_m = r.positive("cell", "nominal_filling_height_m");
+  // (absent in runs made before the decks had sectors: the whole ring)
+  if (r.has("cell", "sectors")) {
+    const auto n = r.count("cell", "sectors");
+    if (n < 1) r.fail(fmt::format("cell.sectors = {} must be >= 1", n));
+    p.cell.sectors = static_cast<int>(n);
+  }
   p.gravity_m_per_s2 = r.positive("cell", "gravity_m_per_s2");
 
   p.rotation_rate_rad_per_s = r.positive("drive", "rotation_rate_rad_per_s");

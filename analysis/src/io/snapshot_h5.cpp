@@ -501,6 +501,7 @@ SnapshotFile::SnapshotFile(const fs::path &path) : state_(std::make_unique<State
   if (H5Aexists(root, "parameters") > 0) {
     std::istringstream text(read_string_attribute(ctx, root, "/", "parameters"));
     run.parameters = parse_run_parameters(text, path.string() + ":/parameters");
+    run.cell.sectors = run.parameters->cell.sectors;
   }
 }
 

@@ -53,6 +53,7 @@ struct ContactRegion {
   double r_max_m = 0.0; // Ro
   BandSide side = BandSide::all;
   std::optional<BandGeometry> band; // required unless side == all
+  int sectors = 1;                  // the cell's share of the ring, 1 / sectors (CellGeometry)
 
   // Throws std::invalid_argument for an empty z or r range, or a side without a band.
   void validate() const;

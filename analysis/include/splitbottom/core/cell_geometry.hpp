@@ -16,6 +16,11 @@ struct CellGeometry {
   double outer_radius_m = 0.0;           // Ro, the outer cylinder
   double nominal_filling_height_m = 0.0; // H the deck fills to (the measured H comes from the
                                          // density profile, see filling_height.hpp)
+  // the cell is the sector 2 pi / sectors of the ring (the decks' fix sector/periodic); 1: the
+  // whole ring. Counts scale with it, fields do not: volumes of whole annuli are divided by it.
+  int sectors = 1;
+
+  double azimuth_rad() const { return 6.283185307179586 / static_cast<double>(sectors); }
 };
 
 bool operator==(const CellGeometry &a, const CellGeometry &b);

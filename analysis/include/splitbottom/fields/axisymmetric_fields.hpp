@@ -43,6 +43,9 @@ struct FieldOptions {
   double until_time_s = 0.0;
   // Bins occupied (Ncount > 0) in fewer of the blocks used are left out of the fields.
   std::size_t min_blocks = 3;
+  // the cell is 2 pi / sectors of the ring: fix ave/chunk's cylinder bins are whole annuli, so a
+  // bin's density is sectors times the chunk's
+  int sectors = 1;
   ChunkColumns columns;
   FillingHeightOptions height;
 };

@@ -42,6 +42,7 @@ struct CoarseGrainOptions {
   double fine_cell_m = 0.0; // > 0: convolve on a fine grid of this cell size (<= w/2); 0: direct
   bool images = true;       // fold the kernel back at the walls (see above)
   std::int64_t type = 1;    // grains of this type (the deck's mobile grains), 0 for all
+  int sectors = 1;          // the cell is 2 pi / sectors of the ring: volumes are that share
 
   // The cells: their sizes and centres.
   double cell_r_m() const { return (r_max_m - r_min_m) / static_cast<double>(n_r); }
