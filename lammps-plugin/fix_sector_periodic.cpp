@@ -29,13 +29,13 @@ using MathConst::MY_2PI;
 
 namespace {
 // values per atom in the gathered strips: at a rebuild, and at each step
-constexpr int kFull = 14;     // x, v, omega, radius, rmass, type, mask, tag
+constexpr int kFull = 15;     // x, v, omega, radius, rmass, type, mask, tag, image's sign
 constexpr int kMotion = 9;    // x, v, omega
 }    // namespace
 
 FixSectorPeriodic::FixSectorPeriodic(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), nsectors(0), angle(0.0), cos_a(1.0), sin_a(0.0), cut(0.0), fresh(0),
-    nremapped_total(0), nimage(0), image_first(0)
+    nremapped_total(0), nentry(0), nimage(0), image_first(0)
 {
   if (narg != 4)
     error->all(FLERR, "Illegal fix sector/periodic command: fix ID all sector/periodic N");
@@ -208,7 +208,7 @@ void FixSectorPeriodic::pre_force(int)
     return;
   }
   gather(kMotion);
-  update_images();
+  update_images(kMotion);
 }
 
 // the local atoms within the cut-off of a face (right after a remap and exchange, all inside)
@@ -235,7 +235,8 @@ void FixSectorPeriodic::collect_strips()
   }
 }
 
-// every rank's strips, in rank order
+// every rank's strips, in rank order; the counts are exchanged at a rebuild only (between two
+// rebuilds every rank keeps its strip atoms)
 void FixSectorPeriodic::gather(int nvalues)
 {
   const int n = static_cast<int>(strip_index.size());
@@ -255,48 +256,39 @@ void FixSectorPeriodic::gather(int nvalues)
       b[11] = atom->type[i];
       b[12] = atom->mask[i];
       b[13] = static_cast<double>(atom->tag[i]);
+      b[14] = strip_sign[k];
     }
   }
   const int nprocs = comm->nprocs;
-  counts.resize(nprocs);
-  displs.resize(nprocs);
-  const int nsend = n * nvalues;
-  MPI_Allgather(&nsend, 1, MPI_INT, counts.data(), 1, MPI_INT, world);
-  int total = 0;
-  for (int p = 0; p < nprocs; p++) {
-    displs[p] = total;
-    total += counts[p];
+  if (nvalues == kFull) {
+    counts.resize(nprocs);
+    displs.resize(nprocs);
+    MPI_Allgather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, world);
+    nentry = 0;
+    for (int p = 0; p < nprocs; p++) {
+      displs[p] = nentry;
+      nentry += counts[p];
+    }
   }
-  recvbuf.resize(static_cast<size_t>(total) + 1);
-  MPI_Allgatherv(sendbuf.data(), nsend, MPI_DOUBLE, recvbuf.data(), counts.data(), displs.data(),
+  // the same counts, in values
+  std::vector<int> c(nprocs), d(nprocs);
+  for (int p = 0; p < nprocs; p++) c[p] = counts[p] * nvalues, d[p] = displs[p] * nvalues;
+  recvbuf.resize(static_cast<size_t>(nentry) * nvalues + 1);
+  MPI_Allgatherv(sendbuf.data(), n * nvalues, MPI_DOUBLE, recvbuf.data(), c.data(), d.data(),
                  MPI_DOUBLE, world);
 }
 
-// the strip sign of a gathered entry: kept beside the data at a rebuild
+// the images that fall within this rank's ghost region, appended after comm's ghosts
 void FixSectorPeriodic::build_images()
 {
-  // the gathered entries' signs, in the same rank order as the data
-  const int nprocs = comm->nprocs;
-  const int nmine = static_cast<int>(strip_sign.size());
-  std::vector<int> sign_counts(nprocs), sign_displs(nprocs);
-  MPI_Allgather(&nmine, 1, MPI_INT, sign_counts.data(), 1, MPI_INT, world);
-  int total = 0;
-  for (int p = 0; p < nprocs; p++) {
-    sign_displs[p] = total;
-    total += sign_counts[p];
-  }
-  std::vector<int> signs(total + 1);
-  MPI_Allgatherv(strip_sign.data(), nmine, MPI_INT, signs.data(), sign_counts.data(),
-                 sign_displs.data(), MPI_INT, world);
-  entry_sign.swap(signs);
-
-  // the images that fall within this rank's ghost region
+  entry_sign.resize(nentry);
+  for (int e = 0; e < nentry; e++)
+    entry_sign[e] = static_cast<int>(recvbuf[static_cast<size_t>(e) * kFull + 14]);
   image_entry.clear();
   const double *lo = domain->sublo, *hi = domain->subhi;
-  for (int e = 0; e < total; e++) {
-    double xr[3] = {recvbuf[static_cast<size_t>(e) * kFull],
-                    recvbuf[static_cast<size_t>(e) * kFull + 1],
-                    recvbuf[static_cast<size_t>(e) * kFull + 2]};
+  for (int e = 0; e < nentry; e++) {
+    const double *b = &recvbuf[static_cast<size_t>(e) * kFull];
+    double xr[3] = {b[0], b[1], b[2]};
     rotate(xr, entry_sign[e]);
     bool inside = true;
     for (int d = 0; d < 3; d++) inside = inside && xr[d] >= lo[d] - cut && xr[d] < hi[d] + cut;
@@ -319,21 +311,16 @@ void FixSectorPeriodic::build_images()
   // the map knows the images too, as it knows periodic images (an owned atom or an earlier ghost
   // keeps its tag's entry); a map array sized to the tags present so far grows for theirs
   if (atom->map_style != Atom::MAP_NONE) atom->map_set();
-  // the motion, from the same data
-  const std::vector<double> full = recvbuf;
-  recvbuf.resize(static_cast<size_t>(total) * kMotion + 1);
-  for (int e = 0; e < total; e++)
-    for (int d = 0; d < kMotion; d++)
-      recvbuf[static_cast<size_t>(e) * kMotion + d] = full[static_cast<size_t>(e) * kFull + d];
-  update_images();
+  update_images(kFull);
 }
 
-void FixSectorPeriodic::update_images()
+// the images' motion from the gathered strips (records of `nvalues`, motion first)
+void FixSectorPeriodic::update_images(int nvalues)
 {
   double **x = atom->x, **v = atom->v, **omega = atom->omega;
   for (int k = 0; k < nimage; k++) {
     const int e = image_entry[k];
-    const double *b = &recvbuf[static_cast<size_t>(e) * kMotion];
+    const double *b = &recvbuf[static_cast<size_t>(e) * nvalues];
     const int j = image_first + k;
     for (int d = 0; d < 3; d++) {
       x[j][d] = b[d];

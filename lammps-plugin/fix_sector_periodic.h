@@ -66,7 +66,8 @@ class FixSectorPeriodic : public Fix {
   // the atoms of this rank within the cut-off of a face: local index and the rotation sign of
   // their image (+1: near theta = 0, the image lies beyond theta = 2 pi / N)
   std::vector<int> strip_index, strip_sign;
-  std::vector<int> counts, displs;         // per rank, in atoms
+  std::vector<int> counts, displs;         // per rank, in atoms (exchanged at a rebuild)
+  int nentry;                              // gathered strip atoms, all ranks
   std::vector<double> sendbuf, recvbuf;    // gathered strips
   std::vector<int> entry_sign;             // per gathered entry: its image's rotation sign
   std::vector<int> image_entry;            // per image: its entry in the gathered strips
@@ -77,7 +78,7 @@ class FixSectorPeriodic : public Fix {
   void collect_strips();
   void gather(int nvalues);
   void build_images();
-  void update_images();
+  void update_images(int nvalues);
   void check_thin_sector();
 };
 
